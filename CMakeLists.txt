@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(eugene VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(EUGENE_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(EUGENE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EUGENE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(EUGENE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(EUGENE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(EUGENE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+include(cmake/EugeneModule.cmake)
+
+# Modules, in their one-way order of use (docs/architecture.md).
+add_subdirectory(core)
+add_subdirectory(mocap)
+add_subdirectory(app)
+add_subdirectory(tools)
+
+if(EUGENE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(EUGENE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+#pragma once
+// The `eugene` subcommands. Each returns its exit status, or an Error the
+// dispatcher prints as one line and maps to its ErrorCode's status.
+
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace eugene::app {
+
+using Argv = std::vector<std::string>;
+
+core::Result<int> run_mocap_inspect(const Argv& argv);
+
+}  // namespace eugene::app

@@ -1,0 +1,77 @@
+// eugene: the command line of the Eugene animation pipeline.
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: eugene COMMAND [ARGS]
+
+Commands:
+  mocap inspect FILE|DIR [--json] [-o FILE] [--unit M] [--up X|Y|Z] [--roles FILE]
+        Per clip: skeleton summary, unit and up-axis decisions, frames, fps,
+        and the gait cycles found (v [m/s], omega [rad/s], duration [s]).
+        --unit M     metres per file unit, instead of guessing it
+        --up AXIS    the file's up axis, instead of guessing it
+        --roles FILE joint-role mapping (role: JointName per line)
+        --json       machine-readable output; -o writes it to FILE atomically
+
+  --help       this text
+  --version    the version
+
+Exit status: 0 ok, 1 some batch jobs failed, 64 usage, 65 bad input data,
+66 input file missing, 70 internal error, 73 cannot write output.
+Errors are one line on stderr: FILE:LINE: reason.
+)";
+
+struct Command {
+  std::vector<std::string> words;
+  eugene::core::Result<int> (*run)(const eugene::app::Argv&);
+};
+
+const Command kCommands[] = {
+    {{"mocap", "inspect"}, eugene::app::run_mocap_inspect},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  if (words.empty()) {
+    std::fputs(kUsage, stderr);
+    return 64;
+  }
+  if (words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (words[0] == "--version") {
+    std::printf("eugene %s\n", EUGENE_VERSION);
+    return 0;
+  }
+  for (const Command& command : kCommands) {
+    if (words.size() < command.words.size()) continue;
+    if (!std::equal(command.words.begin(), command.words.end(), words.begin())) continue;
+    const eugene::app::Argv rest(words.begin() + static_cast<long>(command.words.size()), words.end());
+    try {
+      const auto status = command.run(rest);
+      if (!status) {
+        std::fprintf(stderr, "%s\n", status.error().what().c_str());
+        return static_cast<int>(status.error().code);
+      }
+      return *status;
+    } catch (const std::bad_alloc&) {
+      std::fputs("eugene: out of memory\n", stderr);
+      return 70;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "eugene: internal error: %s\n", e.what());
+      return 70;
+    }
+  }
+  std::fprintf(stderr, "eugene: unknown command '%s' (see eugene --help)\n", words[0].c_str());
+  return 64;
+}

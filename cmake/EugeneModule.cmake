@@ -1,0 +1,35 @@
+# eugene_module(NAME DEPS...): one static library per module folder, built from
+# every .cpp in it, with the repository root as include root ("mocap/bvh.h").
+function(eugene_module name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_library(eugene_${name} STATIC ${sources})
+  target_include_directories(eugene_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(eugene_${name} PUBLIC ${ARGN})
+endfunction()
+
+# eugene_test_suite(MODULE DEPS...): one GoogleTest executable per test file
+# of a module's test folder (test_<module>_<file>), each test registered with
+# ctest. Tests find the repository through EUGENE_SOURCE_DIR and ../shared
+# beside it (tests that need it skip when it is absent).
+function(eugene_test_suite name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  foreach(source ${sources})
+    get_filename_component(stem ${source} NAME_WE)
+    string(REGEX REPLACE "_test$" "" stem ${stem})
+    set(target test_${name}_${stem})
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE eugene_test_support ${ARGN} GTest::gtest_main GTest::gmock)
+    gtest_discover_tests(${target}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "EUGENE_SOURCE_DIR=${PROJECT_SOURCE_DIR};EUGENE_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
+endfunction()
+
+# eugene_benchmark(NAME SOURCE DEPS...): a Google Benchmark program in bench/.
+function(eugene_benchmark name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark_main)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endfunction()

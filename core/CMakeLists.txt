@@ -1,0 +1,1 @@
+eugene_module(core Eigen3::Eigen)

@@ -1,0 +1,1 @@
+eugene_module(mocap eugene_core CGAL::CGAL)

@@ -1,0 +1,1 @@
+# Programs that generate the project's own assets.
