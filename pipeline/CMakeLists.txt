@@ -1,0 +1,1 @@
+eugene_module(pipeline eugene_core)

@@ -1,0 +1,258 @@
+#include "pipeline/bezier_steering.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace eugene::pipeline {
+namespace {
+
+using core::Vec2;
+using Control = std::array<Vec2, 4>;
+
+constexpr int kPieces = 32;            // arc-length table resolution (parameter intervals)
+constexpr int kCurvatureSamples = 64;  // curvature scan before refining peaks
+constexpr int kGridSize = 10;          // control distances tried per end
+constexpr double kGridLow = 0.03;      // smallest grid distance, in scale units
+constexpr double kGridHigh = 2.0;      // largest grid distance, in scale units
+
+// 5-point Gauss–Legendre nodes on [-1, 1] and weights.
+constexpr std::array<double, 5> kGaussNodes = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                               0.5384693101056831, 0.9061798459386640};
+constexpr std::array<double, 5> kGaussWeights = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                                 0.4786286704993665, 0.2369268850561891};
+
+Vec2 position(const Control& p, double u) {
+  const double a = 1 - u;
+  return a * a * a * p[0] + 3 * a * a * u * p[1] + 3 * a * u * u * p[2] + u * u * u * p[3];
+}
+
+Vec2 first_derivative(const Control& p, double u) {
+  const double a = 1 - u;
+  return 3 * (a * a * (p[1] - p[0]) + 2 * a * u * (p[2] - p[1]) + u * u * (p[3] - p[2]));
+}
+
+Vec2 second_derivative(const Control& p, double u) {
+  return 6 * ((1 - u) * (p[2] - 2 * p[1] + p[0]) + u * (p[3] - 2 * p[2] + p[1]));
+}
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Infinite at a cusp, where a walking actor would have to stop and turn.
+double curvature(const Control& p, double u) {
+  const Vec2 d1 = first_derivative(p, u);
+  const double speed = d1.norm();
+  if (speed == 0.0) return std::numeric_limits<double>::infinity();
+  return cross(d1, second_derivative(p, u)) / (speed * speed * speed);
+}
+
+double abs_curvature(const Control& p, double u) { return std::abs(curvature(p, u)); }
+
+// Golden-section search for the largest |κ| in [lo, hi].
+double refine_peak(const Control& p, double lo, double hi) {
+  constexpr double kRatio = 0.6180339887498949;
+  double a = hi - kRatio * (hi - lo), b = lo + kRatio * (hi - lo);
+  double fa = abs_curvature(p, a), fb = abs_curvature(p, b);
+  while (hi - lo > 1e-10) {
+    if (fa > fb) {
+      hi = b, b = a, fb = fa;
+      a = hi - kRatio * (hi - lo), fa = abs_curvature(p, a);
+    } else {
+      lo = a, a = b, fa = fb;
+      b = lo + kRatio * (hi - lo), fb = abs_curvature(p, b);
+    }
+  }
+  return std::max({fa, fb, abs_curvature(p, lo), abs_curvature(p, hi)});
+}
+
+// The largest |κ| [1/m], infinite when the tangent reverses (a cusp: on a
+// straight cusp κ is 0 on both sides, so the tangents themselves are compared);
+// stops early once it exceeds `give_up` (the caller only needs to know the
+// bound is broken).
+double max_abs_curvature_of(const Control& p, double give_up) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  std::array<double, kCurvatureSamples + 1> k{};
+  Vec2 last_tangent = first_derivative(p, 0.0);
+  for (int i = 0; i <= kCurvatureSamples; ++i) {
+    const double u = static_cast<double>(i) / kCurvatureSamples;
+    const Vec2 tangent = first_derivative(p, u);
+    if (!(tangent.dot(last_tangent) > 0)) return kInfinity;
+    last_tangent = tangent;
+    k[i] = abs_curvature(p, u);
+    if (!(k[i] <= give_up)) return kInfinity;
+  }
+  double peak = *std::max_element(k.begin(), k.end());
+  // Every sampled local maximum may hide a narrower, higher peak beside it.
+  for (int i = 0; i <= kCurvatureSamples; ++i) {
+    const bool rises_left = i == 0 || k[i] >= k[i - 1];
+    const bool rises_right = i == kCurvatureSamples || k[i] >= k[i + 1];
+    if (!rises_left || !rises_right) continue;
+    const double lo = std::max(0, i - 1) / static_cast<double>(kCurvatureSamples);
+    const double hi = std::min(kCurvatureSamples, i + 1) / static_cast<double>(kCurvatureSamples);
+    peak = std::max(peak, refine_peak(p, lo, hi));
+    if (peak > give_up) return kInfinity;
+  }
+  return peak;
+}
+
+// Length [m] and bending energy ∫κ² ds [1/m] over [lo, hi] of the parameter.
+struct Integrals {
+  double length = 0.0;
+  double bending = 0.0;
+};
+
+Integrals integrate(const Control& p, double lo, double hi) {
+  Integrals sum;
+  const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
+  for (int i = 0; i < 5; ++i) {
+    const double u = mid + half * kGaussNodes[i];
+    const Vec2 d1 = first_derivative(p, u);
+    const double speed = d1.norm();
+    sum.length += kGaussWeights[i] * speed;
+    if (speed > 0) {
+      const double k = cross(d1, second_derivative(p, u)) / (speed * speed * speed);
+      sum.bending += kGaussWeights[i] * k * k * speed;
+    }
+  }
+  sum.length *= half;
+  sum.bending *= half;
+  return sum;
+}
+
+Control control_points(const Pose2& from, const Pose2& to, double d0, double d1) {
+  const Vec2 p0(from.x, from.y), p3(to.x, to.y);
+  return {p0, p0 + d0 * Vec2(std::cos(from.theta), std::sin(from.theta)),
+          p3 - d1 * Vec2(std::cos(to.theta), std::sin(to.theta)), p3};
+}
+
+// The search's objective [m], or infinity when the curvature bound is broken.
+double cost(const Control& p, const BezierSettings& settings) {
+  if (max_abs_curvature_of(p, settings.kappa_max) > settings.kappa_max) {
+    return std::numeric_limits<double>::infinity();
+  }
+  constexpr int kCostPieces = 8;
+  Integrals total;
+  for (int i = 0; i < kCostPieces; ++i) {
+    const Integrals piece =
+        integrate(p, static_cast<double>(i) / kCostPieces, static_cast<double>(i + 1) / kCostPieces);
+    total.length += piece.length;
+    total.bending += piece.bending;
+  }
+  return total.length + settings.bending_weight * total.bending / (settings.kappa_max * settings.kappa_max);
+}
+
+bool finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
+}  // namespace
+
+std::string BezierSettings::validate() const {
+  if (!(kappa_max > 0) || !std::isfinite(kappa_max)) return "kappa_max must be positive and finite";
+  if (!(bending_weight >= 0) || !std::isfinite(bending_weight)) {
+    return "bending_weight must be non-negative and finite";
+  }
+  return {};
+}
+
+BezierCurve::BezierCurve(const std::array<Vec2, 4>& control, double heading_at_rest)
+    : control_(control), heading_at_rest_(core::wrap_angle(heading_at_rest)) {
+  cumulative_.resize(kPieces + 1, 0.0);
+  for (int i = 0; i < kPieces; ++i) {
+    const double lo = static_cast<double>(i) / kPieces, hi = static_cast<double>(i + 1) / kPieces;
+    cumulative_[i + 1] = cumulative_[i] + integrate(control_, lo, hi).length;
+  }
+  length_ = cumulative_.back();
+}
+
+CurvePoint BezierCurve::at_parameter(double u) const {
+  u = std::clamp(u, 0.0, 1.0);
+  CurvePoint point;
+  // The ends are the control points themselves, so they are exact.
+  point.position = u == 0.0 ? control_[0] : u == 1.0 ? control_[3] : position(control_, u);
+  const Vec2 d1 = first_derivative(control_, u);
+  if (d1.squaredNorm() == 0.0) {
+    point.heading = heading_at_rest_;
+    return point;
+  }
+  point.heading = std::atan2(d1.y(), d1.x());
+  point.curvature = curvature(control_, u);
+  return point;
+}
+
+double BezierCurve::parameter_at_length(double s) const {
+  if (!(s > 0)) return 0.0;
+  if (s >= length_) return 1.0;
+  const auto piece_end = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
+  const int piece = static_cast<int>(piece_end - cumulative_.begin()) - 1;
+  double lo = static_cast<double>(piece) / kPieces, hi = static_cast<double>(piece + 1) / kPieces;
+  const double base = lo, target = s - cumulative_[piece];
+  // Newton on the arc length within the piece, kept inside a shrinking bracket.
+  double u = lo + (hi - lo) * target / (cumulative_[piece + 1] - cumulative_[piece]);
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const double f = integrate(control_, base, u).length - target;
+    if (std::abs(f) < 1e-13) break;
+    (f > 0 ? hi : lo) = u;
+    const double speed = first_derivative(control_, u).norm();
+    const double next = speed > 0 ? u - f / speed : lo;
+    u = next > lo && next < hi ? next : (lo + hi) / 2;
+  }
+  return u;
+}
+
+CurvePoint BezierCurve::at_length(double s) const { return at_parameter(parameter_at_length(s)); }
+
+std::vector<CurvePoint> BezierCurve::sample(double resolution) const {
+  const int steps = std::max(1, static_cast<int>(std::ceil(length_ / resolution)));
+  std::vector<CurvePoint> points;
+  points.reserve(steps + 1);
+  for (int i = 0; i < steps; ++i) points.push_back(at_length(length_ * i / steps));
+  points.push_back(at_parameter(1.0));
+  return points;
+}
+
+double BezierCurve::max_abs_curvature() const {
+  if (length_ == 0.0) return 0.0;
+  return max_abs_curvature_of(control_, std::numeric_limits<double>::infinity());
+}
+
+std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, const BezierSettings& settings) {
+  if (!finite(from) || !finite(to)) return std::nullopt;
+  const double chord = std::hypot(to.x - from.x, to.y - from.y);
+  if (chord == 0.0 && core::wrap_angle(to.theta - from.theta) == 0.0) {
+    const Vec2 p(from.x, from.y);
+    return BezierCurve({p, p, p, p}, from.theta);
+  }
+
+  // Distances scale with the chord, plus a turning radius so that turning
+  // back on the spot (chord 0) still has room for a loop.
+  const double scale = chord + 1 / settings.kappa_max;
+  const double step = std::pow(kGridHigh / kGridLow, 1.0 / (kGridSize - 1));
+  double best_cost = std::numeric_limits<double>::infinity();
+  double best_d0 = 0, best_d1 = 0;
+  for (int i = 0; i < kGridSize; ++i) {
+    for (int j = 0; j < kGridSize; ++j) {
+      const double d0 = scale * kGridLow * std::pow(step, i), d1 = scale * kGridLow * std::pow(step, j);
+      const double c = cost(control_points(from, to, d0, d1), settings);
+      if (c < best_cost) best_cost = c, best_d0 = d0, best_d1 = d1;
+    }
+  }
+  if (!std::isfinite(best_cost)) return std::nullopt;
+
+  // Pattern search in log space around the best grid point; the step count
+  // bound only guards against creeping along a flat valley.
+  double factor = step;
+  for (int moves = 0; factor > 1.005 && moves < 200; ++moves) {
+    bool improved = false;
+    for (const auto& [f0, f1] :
+         {std::pair{factor, 1.0}, {1 / factor, 1.0}, {1.0, factor}, {1.0, 1 / factor}}) {
+      const double c = cost(control_points(from, to, best_d0 * f0, best_d1 * f1), settings);
+      if (c < best_cost) {
+        best_cost = c, best_d0 *= f0, best_d1 *= f1;
+        improved = true;
+      }
+    }
+    if (!improved) factor = std::sqrt(factor);
+  }
+  return BezierCurve(control_points(from, to, best_d0, best_d1), from.theta);
+}
+
+}  // namespace eugene::pipeline
