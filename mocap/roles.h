@@ -7,12 +7,33 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
 #include "mocap/skeleton.h"
 
 namespace eugene::mocap {
+
+// Which side of the body a joint name marks.
+enum class Side { kCentre, kLeft, kRight };
+
+// A joint name taken apart for matching across naming schemes.
+struct JointNameParts {
+  Side side = Side::kCentre;
+  // Lowercase letters and digits without namespace ("mixamorig:"), tool prefix
+  // ("Bip01", "DEF", "joint") or side marker: "LeftUpLeg" -> "upleg".
+  std::string base;
+  // The whole name with its side marker replaced by '*': equal for a joint and
+  // its mirror partner ("LeftUpLeg", "RightUpLeg" -> "*UpLeg"); empty for centre joints.
+  std::string pattern;
+};
+
+// Side markers recognised: Left/Right anywhere in a word (LeftArm, HandLeft),
+// a separate L/R word (Shoulder_L, hand.r, "Bip01 L Thigh"), an L/R letter
+// before a capital (LHipJoint, lThigh) or a capital L/R after a lowercase
+// letter at the end (ThighL).
+JointNameParts parse_joint_name(std::string_view name);
 
 struct LegRoles {
   int hip = -1, knee = -1, ankle = -1, toe = -1;  // toe may stay -1 (no toe joint)
