@@ -12,8 +12,10 @@ double wrap_angle(double angle) {
 }
 
 double rotation_angle_between(const Quat& a, const Quat& b) {
-  const double dot = std::min(1.0, std::abs(a.dot(b)));
-  return 2.0 * std::acos(dot);
+  // atan2 of the relative rotation keeps full precision for tiny angles,
+  // where acos of a dot product near 1 cannot resolve below ~1e-8 rad.
+  const Quat relative = a.conjugate() * b;
+  return 2.0 * std::atan2(relative.vec().norm(), std::abs(relative.w()));
 }
 
 }  // namespace eugene::core

@@ -29,6 +29,9 @@ struct BvhLimits {
   int max_depth = 256;
   long max_frames = 10'000'000;
   std::size_t max_values = 400'000'000;  // channels x frames, i.e. 3.2 GB of doubles
+  // joints x frames: poses take 56 bytes per joint, and joints without
+  // channels cost memory without costing file bytes.
+  std::size_t max_joint_frames = 20'000'000;
 };
 
 struct BvhReadOptions {
@@ -38,11 +41,15 @@ struct BvhReadOptions {
 };
 
 struct BvhClip {
-  Clip clip;                // metres, Z up
+  Clip clip;                   // metres, Z up
   FrameConversion conversion;  // what was decided, and why
 };
 
-// `display_name` is what error messages call the file (usually its path).
+// `display_name` is what error messages call the file (usually its path); its
+// stem names the clip. Joints are stored in file order (depth first). Position
+// channels replace the offset's coordinate on their axis (the MotionBuilder
+// convention, which the Bandai Namco files rely on). A frame time that is an
+// integer rate to its printed precision (0.0333333) gives that integer fps.
 core::Result<BvhClip> parse_bvh(std::string_view text, const std::string& display_name,
                                 const BvhReadOptions& options = {});
 core::Result<BvhClip> read_bvh(const std::filesystem::path& path, const BvhReadOptions& options = {});
@@ -52,9 +59,14 @@ struct BvhWriteOptions {
   UpAxis up_axis = UpAxis::kY;     // Y up, as most tools expect
 };
 
-// BVH text of the clip. Joints keep their channel layout; joints without
-// channels get 3 rotation channels (ZXY), the root 6. Numbers are written in
-// shortest round-trip form, so reading the text back reproduces the clip.
+// BVH text of the clip, joints depth first (children in index order, so a clip
+// read from BVH keeps its joint indices). Joints keep their channel layout;
+// joints without channels get 3 rotation channels (ZXY), the root 6; a layout
+// that cannot express some frame (an animated translation on an axis without a
+// position channel, a rotation outside the joint's 1 or 2 rotation axes) gets
+// the missing channels added. Euler angles are unwrapped frame to frame.
+// Numbers are written in shortest round-trip form, so reading the text back
+// with the same unit and up axis reproduces the clip.
 std::string write_bvh(const Clip& clip, const BvhWriteOptions& options = {});
 core::Result<void> save_bvh(const std::filesystem::path& path, const Clip& clip,
                             const BvhWriteOptions& options = {});

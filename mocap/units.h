@@ -7,6 +7,7 @@
 // frames, and the unit is the candidate that makes the actor's posed height
 // (head above the lower foot, median over frames) closest to a human's.
 
+#include <optional>
 #include <string>
 
 #include "core/geometry.h"
@@ -20,12 +21,12 @@ enum class UpAxis { kX, kY, kZ };
 
 struct FrameConversion {
   double metres_per_unit = 1.0;
-  std::string unit_name;      // "m", "cm", "mm", "in", "cmu (0.05644 m)", or "given"
-  bool unit_guessed = true;   // false when the caller fixed it
+  std::string unit_name;     // "m", "cm", "mm", "in", "cmu (0.05644 m)", or "given"
+  bool unit_guessed = true;  // false when the caller fixed it
   UpAxis up_axis = UpAxis::kZ;
   bool up_guessed = true;
   double posed_height_units = 0.0;  // median head-above-foot height in file units
-  std::string reason;         // one line a person reads in `mocap inspect`
+  std::string reason;               // one line a person reads in `mocap inspect`
 };
 
 const char* to_string(UpAxis axis);
@@ -33,10 +34,11 @@ const char* to_string(UpAxis axis);
 // Rotation taking the file's frame to Eugene's Z-up frame.
 core::Quat up_axis_to_z_up(UpAxis axis);
 
-// Guesses the conversion for a clip still in file units and axes. Uses the
-// head and feet from the joint roles when they can be found, otherwise the
-// chain tips farthest above and below the root.
-FrameConversion guess_conversion(const Clip& raw_clip);
+// Guesses the conversion for a clip still in file units and axes, keeping
+// what the caller fixes. Uses the head and feet from the joint roles when they
+// can be found, otherwise the chain tips highest and lowest along each axis.
+FrameConversion guess_conversion(const Clip& raw_clip, std::optional<double> metres_per_unit = {},
+                                 std::optional<UpAxis> up_axis = {});
 
 // Rescales and rotates a clip from file units/axes to metres, Z up.
 void apply_conversion(Clip& clip, double metres_per_unit, UpAxis up_axis);

@@ -21,5 +21,11 @@ TEST(Geometry, RotationAngleIgnoresQuaternionSign) {
   EXPECT_NEAR(rotation_angle_between(a, minus_b), 0.5, 1e-12);
 }
 
+TEST(Geometry, RotationAngleResolvesTinyAngles) {
+  const Quat a(Eigen::AngleAxisd(0.3, Vec3::UnitX()));
+  const Quat b = a * Quat(Eigen::AngleAxisd(1e-10, Vec3::UnitY()));
+  EXPECT_NEAR(rotation_angle_between(a, b), 1e-10, 1e-16);
+}
+
 }  // namespace
 }  // namespace eugene::core
