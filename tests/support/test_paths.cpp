@@ -13,7 +13,8 @@ fs::path source_dir() {
 
 fs::path binary_dir() {
   const char* dir = std::getenv("EUGENE_BINARY_DIR");
-  return dir ? fs::path(dir) : fs::current_path();
+  // Run by hand outside ctest: keep scratch files out of the source tree.
+  return dir ? fs::path(dir) : fs::temp_directory_path() / "eugene-tests";
 }
 
 fs::path shared_dir() {
