@@ -1,0 +1,1 @@
+eugene_test_suite(tools eugene_gaitgen)
