@@ -14,7 +14,8 @@ std::optional<std::string> Args::value(const std::string& name) const {
   return it->second;
 }
 
-core::Result<Args> parse_args(const std::vector<std::string>& argv, const std::set<std::string>& value_options,
+core::Result<Args> parse_args(const std::vector<std::string>& argv,
+                              const std::set<std::string>& value_options,
                               const std::set<std::string>& flag_options) {
   Args args;
   for (std::size_t i = 0; i < argv.size(); ++i) {

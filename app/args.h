@@ -23,7 +23,8 @@ struct Args {
 
 // Splits argv (after the subcommand words). `value_options` take a value;
 // `flag_options` do not; anything else starting with '-' is a usage error.
-core::Result<Args> parse_args(const std::vector<std::string>& argv, const std::set<std::string>& value_options,
+core::Result<Args> parse_args(const std::vector<std::string>& argv,
+                              const std::set<std::string>& value_options,
                               const std::set<std::string>& flag_options);
 
 core::Result<double> parse_number(const std::string& option, const std::string& text);

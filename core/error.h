@@ -35,8 +35,7 @@ template <class T>
 using Result = std::expected<T, Error>;
 
 // A failed Result with the given fields; reads as `return fail(...)`.
-inline std::unexpected<Error> fail(ErrorCode code, std::string message, std::string file = {},
-                                   int line = 0) {
+inline std::unexpected<Error> fail(ErrorCode code, std::string message, std::string file = {}, int line = 0) {
   return std::unexpected(Error{code, std::move(message), std::move(file), line});
 }
 

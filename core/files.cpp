@@ -14,7 +14,8 @@ Result<std::string> read_file(const fs::path& path, std::size_t max_bytes) {
   std::error_code ec;
   const auto status = fs::status(path, ec);
   if (ec || !fs::exists(status)) return fail(ErrorCode::kMissingInput, "no such file", path.string());
-  if (fs::is_directory(status)) return fail(ErrorCode::kMissingInput, "is a directory, not a file", path.string());
+  if (fs::is_directory(status))
+    return fail(ErrorCode::kMissingInput, "is a directory, not a file", path.string());
   const auto size = fs::file_size(path, ec);
   if (ec) return fail(ErrorCode::kMissingInput, "cannot read: " + ec.message(), path.string());
   if (size > max_bytes) {

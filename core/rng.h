@@ -19,10 +19,10 @@ class Rng {
   static Rng stream(std::uint64_t seed, std::string_view stage, int actor = -1);
 
   std::uint64_t next_u64();
-  double uniform();                        // [0, 1)
-  double uniform(double lo, double hi);    // [lo, hi)
-  std::uint64_t below(std::uint64_t n);    // [0, n), n > 0, unbiased
-  double normal();                         // standard normal (Box-Muller)
+  double uniform();                      // [0, 1)
+  double uniform(double lo, double hi);  // [lo, hi)
+  std::uint64_t below(std::uint64_t n);  // [0, n), n > 0, unbiased
+  double normal();                       // standard normal (Box-Muller)
 
  private:
   std::array<std::uint64_t, 4> state_{};

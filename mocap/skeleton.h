@@ -63,7 +63,7 @@ struct Clip {
   std::vector<Pose> frames;
 
   int frame_count() const { return static_cast<int>(frames.size()); }
-  double duration() const;  // [s] between first and last frame
+  double duration() const;       // [s] between first and last frame
   std::string validate() const;  // empty when usable
 };
 
