@@ -1,0 +1,229 @@
+#include "mocap/locomotion.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mocap/blend.h"
+
+namespace eugene::mocap {
+namespace {
+
+// Weights below this share are dropped after filtering: the blend changes by
+// less than a hundredth of a degree, and fewer cycles are blended per frame.
+constexpr double kMinWeight = 1e-4;
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+// Sparse per-frame weights: frame f's are entries [begin[f], begin[f + 1]).
+struct WeightTrack {
+  std::vector<int> begin;
+  std::vector<CycleWeight> entries;
+  std::span<const CycleWeight> at(int f) const {
+    return {entries.data() + begin[f], static_cast<std::size_t>(begin[f + 1] - begin[f])};
+  }
+};
+
+struct QueryTrack {
+  WeightTrack weights;
+  int outside = 0, clamped = 0;
+};
+
+core::Result<QueryTrack> query_weights(const Trajectory& trajectory, const MotionLibrary& library,
+                                       double smoothing_s) {
+  const int frames = trajectory.frame_count();
+  const int cycles = static_cast<int>(library.cycles().size());
+  QueryTrack track;
+  std::vector<std::array<CycleWeight, 3>> raw(static_cast<std::size_t>(frames));
+  for (int f = 0; f < frames; ++f) {
+    const TrajectorySample& s = trajectory.samples[f];
+    auto q = library.velocity_space().query(s.v, s.omega);
+    if (!q) return std::unexpected(q.error());
+    for (int i = 0; i < 3; ++i) raw[f][i] = {q->ids[i], q->weights[i]};
+    track.outside += q->inside ? 0 : 1;
+    track.clamped += q->play_rate_clamped ? 1 : 0;
+  }
+  // Zero-phase Gaussian low-pass over time, renormalised at the ends.
+  const double sigma = smoothing_s * trajectory.fps;
+  const int radius = sigma > 1e-3 ? static_cast<int>(std::ceil(3.0 * sigma)) : 0;
+  std::vector<double> kernel(static_cast<std::size_t>(radius + 1), 1.0);
+  for (int d = 1; d <= radius; ++d) kernel[d] = std::exp(-0.5 * d * d / (sigma * sigma));
+  std::vector<double> dense(static_cast<std::size_t>(frames) * cycles, 0.0);
+  std::vector<double> norm(static_cast<std::size_t>(frames), 0.0);
+  for (int g = 0; g < frames; ++g) {
+    for (int f = std::max(0, g - radius); f <= std::min(frames - 1, g + radius); ++f) {
+      const double k = kernel[std::abs(f - g)];
+      norm[f] += k;
+      for (const CycleWeight& w : raw[g])
+        dense[static_cast<std::size_t>(f) * cycles + w.cycle] += k * w.weight;
+    }
+  }
+  track.weights.begin.reserve(static_cast<std::size_t>(frames) + 1);
+  for (int f = 0; f < frames; ++f) {
+    track.weights.begin.push_back(static_cast<int>(track.weights.entries.size()));
+    double kept = 0.0;
+    const std::size_t first = track.weights.entries.size();
+    for (int c = 0; c < cycles; ++c) {
+      const double w = dense[static_cast<std::size_t>(f) * cycles + c] / norm[f];
+      if (w < kMinWeight) continue;
+      track.weights.entries.push_back({c, w});
+      kept += w;
+    }
+    for (std::size_t i = first; i < track.weights.entries.size(); ++i)
+      track.weights.entries[i].weight /= kept;
+  }
+  track.weights.begin.push_back(static_cast<int>(track.weights.entries.size()));
+  return track;
+}
+
+Quat yaw(double angle) { return Quat(Eigen::AngleAxisd(angle, Vec3::UnitZ())); }
+
+// Normalised lerp from a toward b (signs aligned): the standing blend, whose
+// poses are close enough that slerp's constant speed buys nothing.
+Quat nlerp(const Quat& a, const Quat& b, double t) {
+  const double sign = a.dot(b) < 0.0 ? -1.0 : 1.0;
+  Quat q;
+  q.coeffs() = (1.0 - t) * a.coeffs() + (sign * t) * b.coeffs();
+  q.normalize();
+  return q;
+}
+
+}  // namespace
+
+core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, const MotionLibrary& library,
+                                                  const LocomotionSettings& settings) {
+  if (std::string reason = validate(trajectory, settings.max_speed, settings.max_turn_rate);
+      !reason.empty()) {
+    return core::fail(core::ErrorCode::kBadInput, "trajectory: " + reason);
+  }
+  if (!(settings.rest_speed > 0.0) || !(settings.weight_smoothing >= 0.0) || settings.release_frames < 0) {
+    return core::fail(
+        core::ErrorCode::kBadInput,
+        "locomotion settings: rest_speed must be > 0, weight_smoothing >= 0, release_frames >= 0");
+  }
+  auto queried = query_weights(trajectory, library, settings.weight_smoothing);
+  if (!queried) return std::unexpected(queried.error());
+  const WeightTrack& weights = queried->weights;
+
+  const Skeleton& skeleton = library.skeleton();
+  const JointRoles& roles = library.roles();
+  const int joints = skeleton.size();
+  const int frames = trajectory.frame_count();
+  const double dt = 1.0 / trajectory.fps;
+
+  LocomotionResult result;
+  LocomotionReport& report = result.report;
+  report.frames = frames;
+  report.outside_hull_frames = queried->outside;
+  report.play_rate_clamped_frames = queried->clamped;
+  result.clip.name = "locomotion";
+  result.clip.skeleton = skeleton;
+  result.clip.fps = trajectory.fps;
+  result.clip.frames.assign(static_cast<std::size_t>(frames), rest_pose(skeleton));
+  result.left_contact.assign(static_cast<std::size_t>(frames), 0);
+  result.right_contact.assign(static_cast<std::size_t>(frames), 0);
+  for (auto* flags : {&result.left_heel, &result.left_toe, &result.right_heel, &result.right_toe}) {
+    flags->assign(static_cast<std::size_t>(frames), 0);
+  }
+  result.phase.resize(static_cast<std::size_t>(frames));
+
+  // The fixed joints above the pelvis, composed once.
+  Transform above_pelvis = Transform::Identity();
+  for (std::size_t i = 0; i < library.pelvis_ancestors().size(); ++i) {
+    Transform local = Transform::Identity();
+    local.translation() = library.ancestor_translations()[i];
+    local.linear() = library.ancestor_rotations()[i].toRotationMatrix();
+    above_pelvis = above_pelvis * local;
+  }
+  const Quat above_rotation(above_pelvis.rotation());
+  const Quat above_inverse = above_rotation.conjugate();
+
+  BlendedSample blend;
+  blend.resize(joints);
+  WorldPose world;
+  FootLocker locker(library, settings.release_frames);
+  const std::vector<Quat>& standing = library.standing_rotations();
+  double phase = settings.start_phase - std::floor(settings.start_phase);
+
+  for (int f = 0; f < frames; ++f) {
+    const TrajectorySample& s = trajectory.samples[f];
+    const auto w = weights.at(f);
+    result.phase[f] = phase;
+    blend_cycles(library, w, phase, blend);
+
+    const double rest = 1.0 - smoothstep(s.v / settings.rest_speed);
+    Pose& pose = result.clip.frames[f];
+    for (int j = 0; j < joints; ++j) {
+      pose.rotations[j] = rest > 0.0 ? nlerp(blend.rotations[j], standing[j], rest) : blend.rotations[j];
+      pose.translations[j] = blend.translations[j];
+    }
+    for (std::size_t i = 0; i < library.pelvis_ancestors().size(); ++i) {
+      pose.rotations[library.pelvis_ancestors()[i]] = library.ancestor_rotations()[i];
+      pose.translations[library.pelvis_ancestors()[i]] = library.ancestor_translations()[i];
+    }
+
+    // Pelvis on the trajectory, plus the in-cycle offsets from the mean path.
+    const Vec3 offset = (1.0 - rest) * blend.pelvis_offset + rest * library.standing_pelvis_offset();
+    const Quat heading = yaw(s.heading);
+    const Vec3 planar(settings.forward_surge ? offset.x() : 0.0, settings.sway_scale * offset.y(), 0.0);
+    const Vec3 pelvis_position = Vec3(s.position.x(), s.position.y(), offset.z()) + heading * planar;
+    const Quat pelvis_rotation = heading * pose.rotations[roles.pelvis];
+    pose.rotations[roles.pelvis] = (above_inverse * pelvis_rotation).normalized();
+    pose.translations[roles.pelvis] = above_pelvis.inverse() * pelvis_position;
+
+    if (settings.foot_locking) {
+      world_pose(skeleton, pose, world);
+      FootPlant plant;
+      const bool standing_still = rest > 0.5;
+      for (int foot = 0; foot < 2; ++foot) {
+        plant.heel[foot] = standing_still || blend.contact_vote[2 * foot] >= 0.5;
+        plant.toe[foot] = standing_still || blend.contact_vote[2 * foot + 1] >= 0.5;
+      }
+      locker.apply(plant, world, pose, report.foot_lock);
+      result.left_contact[f] = locker.pinned(0);
+      result.right_contact[f] = locker.pinned(1);
+      result.left_heel[f] = locker.heel_pinned(0);
+      result.left_toe[f] = locker.toe_pinned(0);
+      result.right_heel[f] = locker.heel_pinned(1);
+      result.right_toe[f] = locker.toe_pinned(1);
+    } else {
+      result.left_contact[f] = blend.contact_vote[0] >= 0.5 || blend.contact_vote[1] >= 0.5;
+      result.right_contact[f] = blend.contact_vote[2] >= 0.5 || blend.contact_vote[3] >= 0.5;
+      result.left_heel[f] = blend.contact_vote[0] >= 0.5;
+      result.left_toe[f] = blend.contact_vote[1] >= 0.5;
+      result.right_heel[f] = blend.contact_vote[2] >= 0.5;
+      result.right_toe[f] = blend.contact_vote[3] >= 0.5;
+    }
+    report.rest_frames += rest > 0.5 ? 1 : 0;
+
+    // Distance matching: the planted foot moves back one stride per cycle.
+    const double stride = blended_stride(library, w);
+    const double speed = f + 1 < frames ? 0.5 * (s.v + trajectory.samples[f + 1].v) : s.v;
+    if (stride > 1e-6) {
+      if (rest < 0.5) {
+        const double rate = s.v / stride * blended_period(library, w);
+        report.min_play_rate = std::min(report.min_play_rate, rate);
+        report.max_play_rate = std::max(report.max_play_rate, rate);
+      }
+      phase += speed * dt / stride;
+      phase -= std::floor(phase);
+    }
+
+    if (f > 0) {
+      const Pose& previous = result.clip.frames[f - 1];
+      for (int j = 0; j < joints; ++j) {
+        const double step = core::rotation_angle_between(previous.rotations[j], pose.rotations[j]);
+        if (step > report.max_joint_step_rad) {
+          report.max_joint_step_rad = step;
+          report.max_joint_step_frame = f;
+          report.max_joint_step_joint = j;
+        }
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace eugene::mocap

@@ -1,0 +1,87 @@
+#pragma once
+// The locomotion controller (DESIGN §4, thesis 4.3.2.2, Pettré & Laumond
+// 2006): a trajectory's (v, ω) per frame picks three library cycles and their
+// weights in the velocity space; the cycles are blended at a phase that
+// advances continuously; the pelvis follows the trajectory; planted feet are
+// locked with two-bone IK.
+//
+// Phase. The blended cycle covers `blended stride` metres per cycle; the
+// phase advances by v · dt / stride per frame (distance matching), so planted
+// feet move with the ground rather than slide. Its cadence relative to the
+// blended cycle's own (v / stride · blended period) is the play rate; it is 1
+// inside the velocity-space hull and reported where the trajectory leaves it.
+//
+// Weights. The velocity-space weights of each frame are low-pass filtered
+// over time (a Gaussian, zero phase: the trajectory is known in advance), so
+// a change of triangle or a sharp change of (v, ω) blends over a fraction of
+// a second instead of popping.
+//
+// Rest. Below rest_speed the pose blends toward the library's standing pose
+// (a double-support frame), fully at v = 0, and both feet are planted once it
+// dominates. Distance matching stops the phase when v = 0, so a stop freezes
+// the step where it is and the standing blend sets the swing foot down; a
+// start from rest begins at phase 0 (left heel strike, double support), next
+// to the standing pose.
+//
+// Root. The pelvis's floor position and yaw are put on the trajectory sample
+// of the same frame, plus the blended in-cycle lateral sway, height and yaw
+// oscillation relative to the cycle's mean path. Joints above the pelvis keep
+// the library's fixed values (MotionLibrary::pelvis_ancestors()).
+
+#include <vector>
+
+#include "core/error.h"
+#include "mocap/foot_lock.h"
+#include "mocap/motion_library.h"
+#include "mocap/skeleton.h"
+#include "mocap/trajectory.h"
+
+namespace eugene::mocap {
+
+struct LocomotionSettings {
+  double weight_smoothing = 0.2;  // [s] standard deviation of the Gaussian weight filter
+  double rest_speed = 0.3;        // [m/s] below it the pose blends toward standing
+  double start_phase = 0.0;       // [0, 1) phase at the first frame
+  // Scale of the blended lateral sway of the pelvis. Captured sway (about 2
+  // cm RMS in the Bandai Namco walks) is itself path error by the DESIGN §5
+  // measure; 0.7 keeps most of the look within its 2 cm RMS budget.
+  double sway_scale = 0.7;
+  bool forward_surge = false;  // add the in-cycle forward oscillation of the pelvis (path error)
+  bool foot_locking = true;
+  int release_frames = 4;  // [frames] fade-out of a foot correction after its contact
+  // Trajectory validation limits (mocap::validate).
+  double max_speed = 3.0;      // [m/s]
+  double max_turn_rate = 6.0;  // [rad/s]
+};
+
+struct LocomotionReport {
+  int frames = 0;
+  int outside_hull_frames = 0;       // (v, ω) outside the velocity-space hull, projected onto it
+  int play_rate_clamped_frames = 0;  // of those, the speed was beyond what the play-rate bounds cover
+  double min_play_rate = 1.0;        // cadence relative to the blended cycle's, walking frames only
+  double max_play_rate = 1.0;
+  int rest_frames = 0;  // frames blended mostly toward standing
+  FootLockStats foot_lock;
+  // Continuity: the largest frame-to-frame change of a joint's local rotation.
+  double max_joint_step_rad = 0.0;
+  int max_joint_step_frame = -1;  // the later frame
+  int max_joint_step_joint = -1;
+};
+
+struct LocomotionResult {
+  Clip clip;  // on the library skeleton, at the trajectory's fps, metres, Z up
+  // Per frame, 1 where the foot was pinned: the contacts the motion was built
+  // with (pass them to foot_skate).
+  std::vector<unsigned char> left_contact, right_contact;
+  // Per frame and joint: 1 where the ankle (heel) or the toe was pinned. The
+  // DESIGN §5 skate is per joint: a rolling heel at heel-off is not planted.
+  std::vector<unsigned char> left_heel, left_toe, right_heel, right_toe;
+  std::vector<double> phase;  // [0, 1) per frame
+  LocomotionReport report;
+};
+
+// kBadInput when the trajectory fails validate() (the reason names the frame).
+core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, const MotionLibrary& library,
+                                                  const LocomotionSettings& settings = {});
+
+}  // namespace eugene::mocap

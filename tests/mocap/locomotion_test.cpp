@@ -1,0 +1,207 @@
+#include "mocap/locomotion.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "mocap/blend.h"
+#include "mocap/bvh.h"
+#include "mocap/path_spec.h"
+#include "mocap/quality.h"
+#include "tests/support/test_paths.h"
+
+namespace eugene::mocap {
+namespace {
+
+const MotionLibrary& bandai() {
+  static const auto library = MotionLibrary::load(testing::shared_dir() / "mocap" / "bandai-namco-2");
+  EXPECT_TRUE(library) << library.error().what();
+  return *library;
+}
+
+Trajectory path(const std::string& spec) {
+  auto trajectory = parse_path_spec(spec, "test.path", 30.0);
+  EXPECT_TRUE(trajectory) << trajectory.error().what();
+  return *trajectory;
+}
+
+// A trajectory of constant (v, ω) from the origin along +X.
+Trajectory constant_velocity(double v, double omega, double seconds, double fps = 30.0) {
+  Trajectory t;
+  t.fps = fps;
+  const int frames = static_cast<int>(seconds * fps) + 1;
+  for (int f = 0; f < frames; ++f) {
+    const double time = f / fps;
+    TrajectorySample s;
+    s.heading = omega * time;
+    s.position = std::abs(omega) < 1e-12
+                     ? core::Vec2(v * time, 0.0)
+                     : core::Vec2(v / omega * std::sin(s.heading), v / omega * (1.0 - std::cos(s.heading)));
+    s.v = v;
+    s.omega = omega;
+    t.samples.push_back(s);
+  }
+  return t;
+}
+
+// Largest frame-to-frame local rotation change over the library's source clips.
+double source_max_joint_step() {
+  double step = 0.0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(testing::shared_dir() / "mocap" / "bandai-namco-2")) {
+    if (entry.path().extension() != ".bvh") continue;
+    auto bvh = read_bvh(entry.path());
+    if (bvh) step = std::max(step, continuity(bvh->clip).max_joint_step_rad);
+  }
+  return step;
+}
+
+TEST(Locomotion, RefusesInvalidTrajectoriesNamingTheFrame) {
+  EUGENE_REQUIRE_SHARED();
+  Trajectory t = constant_velocity(1.0, 0.0, 2.0);
+  t.samples[7].omega = std::numeric_limits<double>::quiet_NaN();
+  auto result = animate_locomotion(t, bandai());
+  ASSERT_FALSE(result);
+  EXPECT_EQ(result.error().code, core::ErrorCode::kBadInput);
+  EXPECT_NE(result.error().message.find("frame 7"), std::string::npos) << result.error().message;
+
+  t = constant_velocity(1.0, 0.0, 2.0);
+  t.samples[12].position.x() += 1.0;  // a teleport
+  result = animate_locomotion(t, bandai());
+  ASSERT_FALSE(result);
+  EXPECT_NE(result.error().message.find("frame 12"), std::string::npos) << result.error().message;
+  EXPECT_NE(result.error().message.find("jump"), std::string::npos) << result.error().message;
+}
+
+TEST(Locomotion, ACyclesOwnVelocityReproducesItsJointRotations) {
+  EUGENE_REQUIRE_SHARED();
+  const MotionLibrary& library = bandai();
+  // The straightest cycle: its own point of the velocity space, weight 1.
+  int best = 0;
+  for (int i = 0; i < static_cast<int>(library.cycles().size()); ++i) {
+    if (std::abs(library.cycles()[i].omega) < std::abs(library.cycles()[best].omega)) best = i;
+  }
+  const LibraryCycle& cycle = library.cycles()[best];
+  LocomotionSettings settings;
+  settings.foot_locking = false;
+  auto result = animate_locomotion(constant_velocity(cycle.v, cycle.omega, 4.0), library, settings);
+  ASSERT_TRUE(result) << result.error().what();
+  // Phase advances at this cycle's own cadence.
+  EXPECT_NEAR(result->report.max_play_rate, 1.0, 0.05);
+  const int joints = library.joint_count();
+  const int n = library.phase_samples();
+  double worst = 0.0;
+  for (int f = 0; f < result->clip.frame_count(); ++f) {
+    const double position = result->phase[f] * n;
+    const int k0 = static_cast<int>(position) % n;
+    const int k1 = (k0 + 1) % n;
+    const double a = position - std::floor(position);
+    for (int j = 0; j < joints; ++j) {
+      if (j == library.roles().pelvis) continue;
+      if (std::find(library.pelvis_ancestors().begin(), library.pelvis_ancestors().end(), j) !=
+          library.pelvis_ancestors().end())
+        continue;
+      const Quat expected = cycle.rotations[k0 * joints + j].slerp(a, cycle.rotations[k1 * joints + j]);
+      worst = std::max(worst, core::rotation_angle_between(expected, result->clip.frames[f].rotations[j]));
+    }
+  }
+  EXPECT_LT(worst, core::deg_to_rad(0.5));
+}
+
+// DESIGN §5 skate with per-joint contacts: horizontal motion of each joint
+// between consecutive frames on which that joint is planted [mm/frame].
+struct JointSkate {
+  double mean_mm = 0.0, max_mm = 0.0;
+};
+JointSkate per_joint_skate(const LocomotionResult& r, const JointRoles& roles) {
+  const std::vector<std::pair<int, const std::vector<unsigned char>*>> joints = {
+      {roles.left_leg.ankle, &r.left_heel},
+      {roles.left_leg.toe, &r.left_toe},
+      {roles.right_leg.ankle, &r.right_heel},
+      {roles.right_leg.toe, &r.right_toe}};
+  std::vector<Vec3> now, before;
+  JointSkate skate;
+  int count = 0;
+  for (int f = 0; f < r.clip.frame_count(); ++f) {
+    joint_positions(r.clip.skeleton, r.clip.frames[f], now);
+    for (const auto& [joint, flags] : joints) {
+      if (f == 0 || joint < 0 || !(*flags)[f] || !(*flags)[f - 1]) continue;
+      const double slide = 1000.0 * (now[joint] - before[joint]).head<2>().norm();
+      skate.mean_mm += slide;
+      skate.max_mm = std::max(skate.max_mm, slide);
+      ++count;
+    }
+    before = now;
+  }
+  skate.mean_mm /= std::max(1, count);
+  return skate;
+}
+
+struct Scenario {
+  const char* name;
+  const char* spec;
+};
+
+class Figures : public ::testing::TestWithParam<Scenario> {};
+
+TEST_P(Figures, MeetTheDesignQualityFigures) {
+  EUGENE_REQUIRE_SHARED();
+  const MotionLibrary& library = bandai();
+  const Trajectory trajectory = path(GetParam().spec);
+  auto result = animate_locomotion(trajectory, library);
+  ASSERT_TRUE(result) << result.error().what();
+  const Clip& clip = result->clip;
+  ASSERT_EQ(clip.frame_count(), trajectory.frame_count());
+  const FootSkate foot = foot_skate(clip, library.roles(), result->left_contact, result->right_contact);
+  const JointSkate skate = per_joint_skate(*result, library.roles());
+  const PathError path_err = path_error(clip, library.roles(), trajectory);
+  const Continuity cont = continuity(clip);
+  const ContactHeight height =
+      contact_height(clip, library.roles(), result->left_contact, result->right_contact,
+                     library.ankle_rest_height(), library.toe_rest_height());
+  static const double source_step = source_max_joint_step();
+  const LocomotionReport& r = result->report;
+  std::printf(
+      "%-10s skate mean %.2f max %.2f mm/frame (per foot %.2f %.2f) | path rms %.2f max %.2f cm, heading "
+      "%.2f deg | step %.3f rad "
+      "(source %.3f) | contact height %.1f mm | outside %d clamped %d rate %.2f..%.2f rest %d reach-clamped "
+      "%d "
+      "max corr %.1f mm\n",
+      GetParam().name, skate.mean_mm, skate.max_mm, foot.mean_mm, foot.max_mm, path_err.rms_cm,
+      path_err.max_cm, path_err.max_heading_deg, cont.max_joint_step_rad, source_step,
+      1000 * height.max_abs_error_m, r.outside_hull_frames, r.play_rate_clamped_frames, r.min_play_rate,
+      r.max_play_rate, r.rest_frames, r.foot_lock.reach_clamped, 1000 * r.foot_lock.max_correction);
+  // DESIGN §5 targets met on this library.
+  EXPECT_LE(skate.mean_mm, 1.0);
+  EXPECT_LE(path_err.rms_cm, 2.0);
+  EXPECT_LE(path_err.max_cm, 5.0);
+  EXPECT_LE(cont.max_joint_step_rad, 3.0 * source_step);
+  // Targets not met yet, held at today's level so they cannot get worse:
+  // skate max (target 5 mm/frame; the ankle drifts while the toe carries a
+  // flattening foot), contact height (target 15 mm; mirrored and unmirrored
+  // cycles' local foot rotations blend to a foot pitched a few degrees toe
+  // down), heading (target 3 deg; the 1 s window of path_error is truncated
+  // at the trajectory's ends, where it averages half a step of pelvis yaw —
+  // inside, the error is under 1 deg).
+  EXPECT_LE(skate.max_mm, 8.0);
+  EXPECT_LE(height.max_abs_error_m, 0.025);
+  EXPECT_LE(path_err.max_heading_deg, 6.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Paths, Figures,
+    ::testing::Values(Scenario{"straight08", "speed 0.8\nstraight 8\n"},
+                      Scenario{"straight12", "speed 1.2\nstraight 10\n"},
+                      Scenario{"straight15", "speed 1.5\nstraight 10\n"},
+                      Scenario{"arcL15", "speed 1.0\nstraight 1\narc 1.5 180\nstraight 1\n"},
+                      Scenario{"arcR15", "speed 1.0\nstraight 1\narc 1.5 -180\nstraight 1\n"},
+                      Scenario{"arcL4", "speed 1.0\nstraight 1\narc 4 90\nstraight 1\n"},
+                      Scenario{"arcR4", "speed 1.0\nstraight 1\narc 4 -90\nstraight 1\n"},
+                      Scenario{"scurve", "speed 1.0\nstraight 1\nscurve 8 2\nstraight 1\n"},
+                      Scenario{"startstop",
+                               "speed 1.2\naccel 0.8\nfrom_rest\nto_rest\nhold 1\nstraight 8\nhold 1\n"}),
+    [](const ::testing::TestParamInfo<Scenario>& param_info) { return std::string(param_info.param.name); });
+
+}  // namespace
+}  // namespace eugene::mocap
