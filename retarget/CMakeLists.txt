@@ -1,0 +1,1 @@
+eugene_module(retarget eugene_mocap)

@@ -1,0 +1,1 @@
+eugene_test_suite(retarget eugene_retarget eugene_gaitgen)
