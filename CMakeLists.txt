@@ -15,6 +15,11 @@ option(EUGENE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(EUGENE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # g++ 12 reports -Wrestrict inside std::string's own inlined code (GCC bug
+  # 105651), a false positive that -Werror would turn into a failed build.
+  add_compile_options(-Wno-restrict)
+endif()
 if(EUGENE_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -26,12 +31,20 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(fcl REQUIRED)
+find_package(assimp 5.2 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
 
 include(cmake/EugeneModule.cmake)
 
 # Modules, in their one-way order of use (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(mocap)
+add_subdirectory(retarget)
+add_subdirectory(scenes)
+add_subdirectory(pipeline)
+add_subdirectory(exporters)
 add_subdirectory(app)
 add_subdirectory(tools)
 

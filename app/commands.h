@@ -12,5 +12,7 @@ namespace eugene::app {
 using Argv = std::vector<std::string>;
 
 core::Result<int> run_mocap_inspect(const Argv& argv);
+core::Result<int> run_mocap_space(const Argv& argv);
+core::Result<int> run_locomotion(const Argv& argv);
 
 }  // namespace eugene::app

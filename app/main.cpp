@@ -20,6 +20,17 @@ Commands:
         --roles FILE joint-role mapping (role: JointName per line)
         --json       machine-readable output; -o writes it to FILE atomically
 
+  mocap space DIR [--png FILE] [--trace PATH_SPEC] [--labels none|id|label]
+                  [--size WxH] [--no-mirror]
+        The motion library's velocity space: every gait cycle as a point
+        (v, omega), its Delaunay triangulation and hull; --png draws it, with
+        the (v, omega) a path specification asks for as a trace.
+
+  locomotion --library DIR --path PATH_SPEC [--fps N] -o OUT.bvh [--report FILE.json]
+        The locomotion controller following a path specification (segments
+        straight/arc/scurve/waypoint, see mocap/path_spec.h); prints foot skate,
+        path error, contact height and continuity; --report writes them as JSON.
+
   --help       this text
   --version    the version
 
@@ -35,6 +46,8 @@ struct Command {
 
 const Command kCommands[] = {
     {{"mocap", "inspect"}, eugene::app::run_mocap_inspect},
+    {{"mocap", "space"}, eugene::app::run_mocap_space},
+    {{"locomotion"}, eugene::app::run_locomotion},
 };
 
 }  // namespace

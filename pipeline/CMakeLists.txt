@@ -1,1 +1,1 @@
-eugene_module(pipeline eugene_core)
+eugene_module(pipeline eugene_scenes)

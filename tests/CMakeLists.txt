@@ -2,6 +2,9 @@ include(GoogleTest)
 add_library(eugene_test_support STATIC support/test_paths.cpp)
 target_include_directories(eugene_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eugene_test_support PUBLIC eugene_core GTest::gtest)
+# Defaults for running a test binary by hand; ctest also sets them in the environment.
+target_compile_definitions(eugene_test_support PRIVATE EUGENE_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
+                                                       EUGENE_BINARY_DIR_DEFAULT="${PROJECT_BINARY_DIR}")
 
 add_subdirectory(core)
 add_subdirectory(mocap)

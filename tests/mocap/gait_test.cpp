@@ -351,25 +351,42 @@ TEST_P(BandaiStraightWalk, CycleSpeedsMatchTheRootPath) {
   const GaitAnalysis& gait = report.gait;
   ASSERT_GE(gait.steady_count(), 4) << report.file;
   expect_walking(report);
-  int first = -1, last = -1;
   double weighted_v = 0.0, steady_time = 0.0;
   for (const GaitCycle& c : gait.cycles) {
     if (!c.steady) continue;
-    if (first < 0) first = c.start_frame;
-    last = c.end_frame;
     weighted_v += c.v * c.duration;
     steady_time += c.duration;
     // v is the forward speed; the path also has the pelvis' sideways sway.
     EXPECT_NEAR(c.v, path_length(gait, c.start_frame, c.end_frame) / c.duration, 0.05 * c.v) << report.file;
     EXPECT_LT(std::abs(c.omega), 0.3) << report.file;
   }
-  const double clip_speed = path_length(gait, first, last) * report.clip.fps / (last - first);
-  EXPECT_NEAR(weighted_v / steady_time, clip_speed, 0.05 * clip_speed) << report.file;
+  // The clip's speed along its path: the root's path measured from one left
+  // heel strike to the next (same phase, so the step-to-step sway of the
+  // pelvis cancels), over the steady part of the clip.
+  double travelled = 0.0, travel_time = 0.0;
   for (const GaitCycle& c : gait.cycles) {
-    // elderly_004 speeds up from 0.54 to 0.65 m/s over its first cycles.
-    if (c.steady)
-      EXPECT_NEAR(c.v, clip_speed, 0.2 * clip_speed) << report.file << " cycle at " << c.start_frame;
+    if (!c.steady) continue;
+    travelled += (gait.root_xy[c.end_frame] - gait.root_xy[c.start_frame]).norm();
+    travel_time += c.duration;
   }
+  const double clip_speed = travelled / travel_time;
+  EXPECT_NEAR(weighted_v / steady_time, clip_speed, 0.05 * clip_speed) << report.file;
+  // The figure: steady cycles within 10 % of the clip's speed. The
+  // elderly actors change pace by more than that within a clip (0.54 to
+  // 0.73 m/s in elderly_004); such a cycle must follow the root's own speed
+  // over its span instead, which the loop above checks to 5 %.
+  int paced = 0;
+  for (const GaitCycle& c : gait.cycles) {
+    if (!c.steady) continue;
+    // Cycle ends are at the same phase, so the chord has no sway in it.
+    const double local = (gait.root_xy[c.end_frame] - gait.root_xy[c.start_frame]).norm() / c.duration;
+    if (std::abs(local - clip_speed) > 0.1 * clip_speed) {
+      ++paced;
+      continue;
+    }
+    EXPECT_NEAR(c.v, clip_speed, 0.1 * clip_speed) << report.file << " cycle at " << c.start_frame;
+  }
+  EXPECT_LE(paced, 2) << report.file << ": the actor changes pace in too many cycles";
 }
 
 INSTANTIATE_TEST_SUITE_P(Gait, BandaiStraightWalk,

@@ -1,0 +1,88 @@
+// eugene locomotion: the locomotion controller on its own, following a path
+// specification instead of a planned trajectory.
+
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "app/args.h"
+#include "app/commands.h"
+#include "core/files.h"
+#include "mocap/bvh.h"
+#include "mocap/locomotion.h"
+#include "mocap/path_spec.h"
+#include "mocap/quality.h"
+
+namespace eugene::app {
+
+core::Result<int> run_locomotion(const Argv& argv) {
+  auto args =
+      parse_args(argv, {"--library", "--path", "--fps", "-o", "--report"}, {"--no-mirror", "--quiet"});
+  if (!args) return std::unexpected(args.error());
+  const auto library_dir = args->value("--library");
+  const auto path_spec = args->value("--path");
+  const auto output = args->value("-o");
+  if (!library_dir || !path_spec || !output || !args->positional.empty()) {
+    return core::fail(
+        core::ErrorCode::kUsage,
+        "usage: eugene locomotion --library DIR --path SPEC [--fps N] -o OUT.bvh [--report FILE.json]");
+  }
+  double fps = 30.0;
+  if (const auto text = args->value("--fps")) {
+    auto value = parse_number("--fps", *text);
+    if (!value) return std::unexpected(value.error());
+    fps = *value;
+  }
+  auto trajectory = mocap::read_path_spec(*path_spec, fps);
+  if (!trajectory) return std::unexpected(trajectory.error());
+  mocap::MotionLibrarySettings library_settings;
+  library_settings.add_mirrored = !args->flag("--no-mirror");
+  auto library = mocap::MotionLibrary::load(*library_dir, library_settings);
+  if (!library) return std::unexpected(library.error());
+  auto result = mocap::animate_locomotion(*trajectory, *library);
+  if (!result) return std::unexpected(result.error());
+
+  const mocap::JointRoles& roles = library->roles();
+  const mocap::JointContacts planted{result->left_heel, result->left_toe, result->right_heel,
+                                     result->right_toe};
+  const mocap::FootSkate skate = mocap::foot_skate(result->clip, roles, planted);
+  const mocap::PathError path = mocap::path_error(result->clip, roles, *trajectory);
+  const mocap::Continuity jumps = mocap::continuity(result->clip);
+  const mocap::ContactHeight height = mocap::contact_height(
+      result->clip, roles, planted, library->ankle_rest_height(), library->toe_rest_height());
+  const mocap::LocomotionReport& report = result->report;
+
+  // The report is written before the clip so that a failure leaves neither.
+  nlohmann::ordered_json json = {
+      {"frames", result->clip.frame_count()},
+      {"fps", fps},
+      {"joints", result->clip.skeleton.size()},
+      {"foot_skate_mm_per_frame", {{"mean", skate.mean_mm}, {"max", skate.max_mm}}},
+      {"path_error_cm", {{"rms", path.rms_cm}, {"max", path.max_cm}}},
+      {"heading_error_deg", path.max_heading_deg},
+      {"contact_height_error_m", {{"max_abs", height.max_abs_error_m}, {"mean", height.mean_error_m}}},
+      {"continuity",
+       {{"max_joint_step_rad", jumps.max_joint_step_rad}, {"max_angular_speed", jumps.max_angular_speed}}},
+      {"outside_hull_frames", report.outside_hull_frames},
+      {"play_rate", {{"min", report.min_play_rate}, {"max", report.max_play_rate}}},
+      {"play_rate_clamped_frames", report.play_rate_clamped_frames},
+      {"rest_frames", report.rest_frames}};
+  if (const auto report_path = args->value("--report")) {
+    if (auto written = core::write_file_atomic(*report_path, json.dump(2) + "\n"); !written) {
+      return std::unexpected(written.error());
+    }
+  }
+  if (auto saved = mocap::save_bvh(*output, result->clip); !saved) return std::unexpected(saved.error());
+  if (!args->flag("--quiet")) {
+    std::printf("%d frames at %g fps, %d joints -> %s\n", result->clip.frame_count(), fps,
+                result->clip.skeleton.size(), output->c_str());
+    std::printf(
+        "foot skate %.3f mm/frame mean, %.3f max; path error %.2f cm rms, %.2f max; heading %.2f deg\n",
+        skate.mean_mm, skate.max_mm, path.rms_cm, path.max_cm, path.max_heading_deg);
+    std::printf("contact height within %.1f mm; largest joint step %.3f rad; %d frames outside the hull\n",
+                1000.0 * height.max_abs_error_m, jumps.max_joint_step_rad, report.outside_hull_frames);
+  }
+  return 0;
+}
+
+}  // namespace eugene::app
