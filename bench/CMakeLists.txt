@@ -11,3 +11,7 @@ target_compile_definitions(bench_bvh PRIVATE EUGENE_SOURCE_DIR="${PROJECT_SOURCE
 eugene_benchmark(bench_arm_ik bench_arm_ik.cpp eugene_retarget)
 eugene_benchmark(bench_locomotion bench_locomotion.cpp eugene_mocap)
 target_compile_definitions(bench_locomotion PRIVATE EUGENE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# OMPL's PRM, LazyPRM and RRTConnect are the peers of the planning core here only.
+eugene_benchmark(bench_planner bench_planner.cpp eugene_pipeline)
+target_include_directories(bench_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(bench_planner PRIVATE ${OMPL_LIBRARIES})
