@@ -64,23 +64,14 @@ double pelvis_heading(const std::vector<Vec3>& joint_world_positions, const Join
 FootSkate foot_skate(const Clip& clip, const JointRoles& roles, const ContactFlags& left_planted,
                      const ContactFlags& right_planted, const ContactThresholds& thresholds) {
   const auto positions = all_joint_positions(clip);
-  const double scale = 1000.0 * clip.fps / thresholds.reference_fps;  // m/frame -> mm/frame at reference
-  double sum = 0.0, max = 0.0;
-  int count = 0;
-  for (const LegRoles* leg : {&roles.left_leg, &roles.right_leg}) {
-    const ContactFlags& given = leg == &roles.left_leg ? left_planted : right_planted;
-    for (int joint : {leg->ankle, leg->toe}) {
-      if (joint < 0) continue;
-      const ContactFlags planted =
-          given.empty() ? detect_planted(positions, joint, clip.fps, thresholds) : given;
-      accumulate_skate(positions, joint, planted, scale, sum, max, count);
-    }
-  }
-  FootSkate skate;
-  skate.contact_frames = count;
-  skate.mean_mm = count > 0 ? sum / count : 0.0;
-  skate.max_mm = max;
-  return skate;
+  const auto flags = [&](int joint, const ContactFlags& given) {
+    if (joint < 0) return ContactFlags{};
+    return given.empty() ? detect_planted(positions, joint, clip.fps, thresholds) : given;
+  };
+  const JointContacts planted{
+      flags(roles.left_leg.ankle, left_planted), flags(roles.left_leg.toe, left_planted),
+      flags(roles.right_leg.ankle, right_planted), flags(roles.right_leg.toe, right_planted)};
+  return foot_skate(clip, roles, planted, thresholds);
 }
 
 FootSkate foot_skate(const Clip& clip, const JointRoles& roles, const JointContacts& planted,

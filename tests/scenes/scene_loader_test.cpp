@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -73,14 +72,23 @@ TEST_F(SceneLoader, ReadsEveryPartInSiUnits) {
 }
 
 TEST_F(SceneLoader, CentimetreFilesAreScaledToMetres) {
-  std::string text = with("units: m", "units: cm");
-  text = std::regex_replace(text, std::regex("size: \\[8, 0.1, 2.5\\]"), "size: [800, 10, 250]");
-  text = std::regex_replace(text, std::regex("position: \\[0, -2, 1.25\\]"), "position: [0, -200, 125]");
-  auto scene = parse_scene(text, dir_ / "scene.yaml");
-  // The rest of the file is still in metres-sized numbers, so it may collide
-  // somewhere; the scaled wall is what this test reads.
-  if (!scene) GTEST_SKIP() << scene.error().what();
-  EXPECT_DOUBLE_EQ(std::get<Box>(scene->environment[0].shape).half_extents.x(), 4.0);
+  const std::string text =
+      "format: eugene-scene/1\nunits: cm\n"
+      "environment:\n  - {name: table, box: {size: [120, 80, 75]}, pose: {position: [300, 0, 37.5]}}\n"
+      "actors:\n  - name: a\n    motion_library: motion\n    radius: 30\n    height: 180\n"
+      "    limits: {max_speed: 120}\n    start: [0, 0, 0]\n    goal: [600, 0, 0]\n"
+      "object:\n  name: tray\n  parts: [{sphere: {radius: 10}}]\n"
+      "  start: {position: [40, 0, 100]}\n  goal: {position: [640, 0, 100]}\n"
+      "  grasps: [{actor: a, hand: left, frame: {position: [0, 10, 0]}}]\n";
+  auto scene = load(text);
+  ASSERT_TRUE(scene) << scene.error().what();
+  EXPECT_DOUBLE_EQ(std::get<Box>(scene->environment[0].shape).half_extents.x(), 0.6);
+  EXPECT_DOUBLE_EQ(scene->environment[0].pose.translation().x(), 3.0);
+  EXPECT_DOUBLE_EQ(scene->actors[0].radius, 0.3);
+  EXPECT_DOUBLE_EQ(scene->actors[0].limits.max_speed, 1.2);
+  EXPECT_DOUBLE_EQ(scene->actors[0].goal.x, 6.0);
+  EXPECT_DOUBLE_EQ(std::get<Sphere>(scene->object.parts[0].shape).radius, 0.1);
+  EXPECT_DOUBLE_EQ(scene->object.grasps[0].frame.translation().y(), 0.1);
 }
 
 TEST_F(SceneLoader, UnknownKeyIsNamedWithItsLine) {
