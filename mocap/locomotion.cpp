@@ -177,9 +177,18 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
       world_pose(skeleton, pose, world);
       FootPlant plant;
       const bool standing_still = rest > 0.5;
+      // Standing still, a joint is planted when it is down in the standing
+      // pose: the trailing heel of a double support stays up.
+      const unsigned char standing_bits = library.standing_contacts();
+      const unsigned char heel_bit[2] = {kLeftHeel, kRightHeel};
+      const unsigned char toe_bit[2] = {kLeftToe, kRightToe};
       for (int foot = 0; foot < 2; ++foot) {
-        plant.heel[foot] = standing_still || blend.contact_vote[2 * foot] >= 0.5;
-        plant.toe[foot] = standing_still || blend.contact_vote[2 * foot + 1] >= 0.5;
+        plant.heel[foot] =
+            standing_still ? (standing_bits & heel_bit[foot]) != 0 : blend.contact_vote[2 * foot] >= 0.5;
+        plant.toe[foot] =
+            standing_still ? (standing_bits & toe_bit[foot]) != 0 : blend.contact_vote[2 * foot + 1] >= 0.5;
+        // A foot with neither joint down in the standing pose still rests on the floor.
+        if (standing_still && !plant.heel[foot] && !plant.toe[foot]) plant.toe[foot] = true;
       }
       locker.apply(plant, world, pose, report.foot_lock);
       result.left_contact[f] = locker.pinned(0);

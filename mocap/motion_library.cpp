@@ -361,6 +361,7 @@ core::Result<MotionLibrary> MotionLibrary::build(const std::vector<Clip>& clips,
   library.standing_rotations_.assign(slowest->rotations.begin() + k * joints,
                                      slowest->rotations.begin() + (k + 1) * joints);
   library.standing_pelvis_ = Vec3(0.0, 0.0, slowest->pelvis_offset[k].z());
+  library.standing_contacts_ = slowest->contacts[k];
 
   for (int j = library.skeleton_.joints[library.roles_.pelvis].parent; j >= 0;
        j = library.skeleton_.joints[j].parent) {

@@ -114,6 +114,9 @@ class MotionLibrary {
   // slowest cycle, sway and surge removed.
   const std::vector<Quat>& standing_rotations() const { return standing_rotations_; }
   const Vec3& standing_pelvis_offset() const { return standing_pelvis_; }
+  // ContactBit mask of that sample: which heels and toes are down in it (in
+  // double support the trailing heel is already up).
+  unsigned char standing_contacts() const { return standing_contacts_; }
 
   // Joints from the root down to the pelvis's parent, root first, with their
   // local transforms fixed to the first clip's first frame: the pelvis carries
@@ -137,6 +140,7 @@ class MotionLibrary {
   std::optional<VelocitySpace> space_;  // always set once built
   std::vector<ClipUse> uses_;
   std::vector<Quat> standing_rotations_;
+  unsigned char standing_contacts_ = 0;
   Vec3 standing_pelvis_ = Vec3::Zero();
   std::vector<int> ancestors_;
   std::vector<Vec3> ancestor_translations_;
