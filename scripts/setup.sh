@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format nlohmann-json3-dev
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
   libfcl-dev libassimp-dev libyaml-cpp-dev
-  libopencv-dev libopencv-contrib-dev
+  libopencv-dev
   libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   assimp-testmodels
