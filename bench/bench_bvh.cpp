@@ -1,11 +1,12 @@
 // BVH parse throughput and forward kinematics speed on a Bandai Namco clip
 // (../shared; the benchmarks report an error and skip when it is absent).
 
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include <benchmark/benchmark.h>
+
+#include "bench/shared_data.h"
 
 #include "core/files.h"
 #include "mocap/bvh.h"
@@ -16,9 +17,7 @@ namespace fs = std::filesystem;
 using namespace eugene;
 
 fs::path shared_clip() {
-  const char* shared = std::getenv("EUGENE_SHARED_DIR");
-  const fs::path dir = shared ? fs::path(shared) : fs::path(EUGENE_SOURCE_DIR).parent_path() / "shared";
-  return dir / "mocap" / "bandai-namco-2" / "dataset-2_walk_elderly_004.bvh";
+  return bench::shared_dir() / "mocap" / "bandai-namco-2" / "dataset-2_walk_elderly_004.bvh";
 }
 
 const std::string* clip_text() {

@@ -2,10 +2,11 @@
 // animate_locomotion (weights, blending, pelvis placement, FK, foot locking,
 // output clip) on the Bandai Namco library (../shared; skipped when absent).
 
-#include <cstdlib>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
+
+#include "bench/shared_data.h"
 
 #include "mocap/locomotion.h"
 #include "mocap/path_spec.h"
@@ -15,11 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace eugene;
 
-fs::path library_dir() {
-  const char* shared = std::getenv("EUGENE_SHARED_DIR");
-  const fs::path dir = shared ? fs::path(shared) : fs::path(EUGENE_SOURCE_DIR).parent_path() / "shared";
-  return dir / "mocap" / "bandai-namco-2";
-}
+fs::path library_dir() { return bench::shared_dir() / "mocap" / "bandai-namco-2"; }
 
 const mocap::MotionLibrary* library() {
   static const auto library = mocap::MotionLibrary::load(library_dir());

@@ -26,6 +26,7 @@
 
 #include "pipeline/planner.h"
 #include "scenes/scene_loader.h"
+#include "tests/pipeline/planning_scene_yaml.h"
 
 namespace {
 
@@ -35,37 +36,10 @@ using namespace eugene;
 
 constexpr double kOmplTimeLimit = 20.0;  // [s] per solve
 
-std::string doors_yaml(std::uint64_t seed) {
-  return "format: eugene-scene/1\nname: bench_doors\nseed: " + std::to_string(seed) +
-         "\n"
-         "environment:\n"
-         "  - {name: outer_south, box: {size: [11.2, 0.1, 2.5]}, pose: {position: [0, -2.55, 1.25]}}\n"
-         "  - {name: outer_north, box: {size: [11.2, 0.1, 2.5]}, pose: {position: [0, 2.55, 1.25]}}\n"
-         "  - {name: outer_west, box: {size: [0.1, 5.2, 2.5]}, pose: {position: [-5.55, 0, 1.25]}}\n"
-         "  - {name: outer_east, box: {size: [0.1, 5.2, 2.5]}, pose: {position: [5.55, 0, 1.25]}}\n"
-         "  - {name: wall_a_south, box: {size: [0.1, 2.7, 2.5]}, pose: {position: [-1.8, -1.15, 1.25]}}\n"
-         "  - {name: wall_a_north, box: {size: [0.1, 1.5, 2.5]}, pose: {position: [-1.8, 1.75, 1.25]}}\n"
-         "  - {name: wall_b_south, box: {size: [0.1, 1.5, 2.5]}, pose: {position: [1.8, -1.75, 1.25]}}\n"
-         "  - {name: wall_b_north, box: {size: [0.1, 2.7, 2.5]}, pose: {position: [1.8, 1.15, 1.25]}}\n"
-         "actors:\n"
-         "  - {name: waiter, motion_library: motion, radius: 0.3, height: 1.75, start: [-4.5, 0, 0], "
-         "goal: [4.3, 0, 0]}\n"
-         "object:\n"
-         "  name: tray\n"
-         "  parts: [{name: board, box: {size: [0.4, 0.3, 0.02]}}]\n"
-         "  start: {position: [-4.1, 0, 1.0]}\n"
-         "  goal: {position: [4.7, 0, 1.0]}\n"
-         "  constraints: [keep_horizontal]\n"
-         "  grasps:\n"
-         "    - {actor: waiter, hand: left, frame: {position: [-0.1, 0.15, 0]}}\n"
-         "    - {actor: waiter, hand: right, frame: {position: [-0.1, -0.15, 0]}}\n"
-         "planning: {stop_after: 60, time_budget: 60, resolution: 0.02}\n";
-}
-
 scenes::Scene scene(std::uint64_t seed) {
   const auto dir = std::filesystem::temp_directory_path() / "eugene_bench_planner";
   std::filesystem::create_directories(dir / "motion");
-  return *scenes::parse_scene(doors_yaml(seed), dir / "scene.yaml");
+  return *scenes::parse_scene(testing::narrow_doors_yaml(seed), dir / "scene.yaml");
 }
 
 void BM_EugeneVisibilityPrm(benchmark::State& state) {
