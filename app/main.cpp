@@ -31,6 +31,15 @@ Commands:
         straight/arc/scurve/waypoint, see mocap/path_spec.h); prints foot skate,
         path error, contact height and continuity; --report writes them as JSON.
 
+  plan SCENE [--roadmap FILE] [--search-path DIRS] -o PLAN.json [--png TOP.png]
+        The planning stage: a Visibility PRM roadmap of the reduced model
+        (learnt, or loaded from --roadmap FILE when it matches the scene, and
+        saved there), the path from start to goal and its trajectory at the
+        scene's frame rate. SCENE is a scene file (docs/scene-format.md) or
+        a built-in scene name (mariachi). DIRS: folders for package:// and
+        model:// meshes, separated by ':'. --png draws a top view. Exit 1
+        when there is no path (PLAN.json says why).
+
   --help       this text
   --version    the version
 
@@ -48,6 +57,7 @@ const Command kCommands[] = {
     {{"mocap", "inspect"}, eugene::app::run_mocap_inspect},
     {{"mocap", "space"}, eugene::app::run_mocap_space},
     {{"locomotion"}, eugene::app::run_locomotion},
+    {{"plan"}, eugene::app::run_plan},
 };
 
 }  // namespace

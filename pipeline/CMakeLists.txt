@@ -1,1 +1,1 @@
-eugene_module(pipeline eugene_scenes)
+eugene_module(pipeline eugene_scenes eugene_retarget)

@@ -12,7 +12,7 @@ using Control = std::array<Vec2, 4>;
 
 constexpr int kPieces = 32;            // arc-length table resolution (parameter intervals)
 constexpr int kCurvatureSamples = 64;  // curvature scan before refining peaks
-constexpr int kGridSize = 10;          // control distances tried per end
+constexpr int kGridSize = 8;           // control distances tried per end
 constexpr double kGridLow = 0.03;      // smallest grid distance, in scale units
 constexpr double kGridHigh = 2.0;      // largest grid distance, in scale units
 
@@ -27,58 +27,63 @@ Vec2 position(const Control& p, double u) {
   return a * a * a * p[0] + 3 * a * a * u * p[1] + 3 * a * u * u * p[2] + u * u * u * p[3];
 }
 
-Vec2 first_derivative(const Control& p, double u) {
-  const double a = 1 - u;
-  return 3 * (a * a * (p[1] - p[0]) + 2 * a * u * (p[2] - p[1]) + u * u * (p[3] - p[2]));
-}
-
-Vec2 second_derivative(const Control& p, double u) {
-  return 6 * ((1 - u) * (p[2] - 2 * p[1] + p[0]) + u * (p[3] - 2 * p[2] + p[1]));
-}
-
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Infinite at a cusp, where a walking actor would have to stop and turn.
-double curvature(const Control& p, double u) {
-  const Vec2 d1 = first_derivative(p, u);
-  const double speed = d1.norm();
-  if (speed == 0.0) return std::numeric_limits<double>::infinity();
-  return cross(d1, second_derivative(p, u)) / (speed * speed * speed);
-}
+// The derivative as a polynomial, B'(u) = a u² + b u + c, so that the
+// searches below, which evaluate curvature thousands of times per steer, do
+// a few multiplications per point. B''(u) = 2 a u + b, and the curvature's
+// numerator B' × B'' reduces to -(a × b) u² + 2 (c × a) u + (c × b).
+struct Derivative {
+  Vec2 a, b, c;
+  double n2 = 0, n1 = 0, n0 = 0;  // numerator coefficients
 
-double abs_curvature(const Control& p, double u) { return std::abs(curvature(p, u)); }
+  explicit Derivative(const Control& p) {
+    const Vec2 e0 = p[1] - p[0], e1 = p[2] - p[1], e2 = p[3] - p[2];
+    a = 3 * (e0 - 2 * e1 + e2), b = 6 * (e1 - e0), c = 3 * e0;
+    n2 = -cross(a, b), n1 = 2 * cross(c, a), n0 = cross(c, b);
+  }
+  Vec2 velocity(double u) const { return (a * u + b) * u + c; }
+  // Infinite at a cusp, where a walking actor would have to stop and turn.
+  double curvature(double u) const {
+    const double speed2 = velocity(u).squaredNorm();
+    if (speed2 == 0.0) return std::numeric_limits<double>::infinity();
+    return ((n2 * u + n1) * u + n0) / (speed2 * std::sqrt(speed2));
+  }
+  double abs_curvature(double u) const { return std::abs(curvature(u)); }
+};
 
 // Golden-section search for the largest |κ| in [lo, hi].
-double refine_peak(const Control& p, double lo, double hi) {
+double refine_peak(const Derivative& d, double lo, double hi) {
   constexpr double kRatio = 0.6180339887498949;
   double a = hi - kRatio * (hi - lo), b = lo + kRatio * (hi - lo);
-  double fa = abs_curvature(p, a), fb = abs_curvature(p, b);
-  while (hi - lo > 1e-10) {
+  double fa = d.abs_curvature(a), fb = d.abs_curvature(b);
+  // κ is smooth at a peak, so a 1e-7 bracket leaves an error of order 1e-14 κ''.
+  while (hi - lo > 1e-7) {
     if (fa > fb) {
       hi = b, b = a, fb = fa;
-      a = hi - kRatio * (hi - lo), fa = abs_curvature(p, a);
+      a = hi - kRatio * (hi - lo), fa = d.abs_curvature(a);
     } else {
       lo = a, a = b, fa = fb;
-      b = lo + kRatio * (hi - lo), fb = abs_curvature(p, b);
+      b = lo + kRatio * (hi - lo), fb = d.abs_curvature(b);
     }
   }
-  return std::max({fa, fb, abs_curvature(p, lo), abs_curvature(p, hi)});
+  return std::max({fa, fb, d.abs_curvature(lo), d.abs_curvature(hi)});
 }
 
 // The largest |κ| [1/m], infinite when the tangent reverses (a cusp: on a
 // straight cusp κ is 0 on both sides, so the tangents themselves are compared);
 // stops early once it exceeds `give_up` (the caller only needs to know the
 // bound is broken).
-double max_abs_curvature_of(const Control& p, double give_up) {
+double max_abs_curvature_of(const Derivative& d, double give_up) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   std::array<double, kCurvatureSamples + 1> k{};
-  Vec2 last_tangent = first_derivative(p, 0.0);
+  Vec2 last_tangent = d.velocity(0.0);
   for (int i = 0; i <= kCurvatureSamples; ++i) {
     const double u = static_cast<double>(i) / kCurvatureSamples;
-    const Vec2 tangent = first_derivative(p, u);
+    const Vec2 tangent = d.velocity(u);
     if (!(tangent.dot(last_tangent) > 0)) return kInfinity;
     last_tangent = tangent;
-    k[i] = abs_curvature(p, u);
+    k[i] = d.abs_curvature(u);
     if (!(k[i] <= give_up)) return kInfinity;
   }
   double peak = *std::max_element(k.begin(), k.end());
@@ -89,7 +94,7 @@ double max_abs_curvature_of(const Control& p, double give_up) {
     if (!rises_left || !rises_right) continue;
     const double lo = std::max(0, i - 1) / static_cast<double>(kCurvatureSamples);
     const double hi = std::min(kCurvatureSamples, i + 1) / static_cast<double>(kCurvatureSamples);
-    peak = std::max(peak, refine_peak(p, lo, hi));
+    peak = std::max(peak, refine_peak(d, lo, hi));
     if (peak > give_up) return kInfinity;
   }
   return peak;
@@ -101,16 +106,15 @@ struct Integrals {
   double bending = 0.0;
 };
 
-Integrals integrate(const Control& p, double lo, double hi) {
+Integrals integrate(const Derivative& d, double lo, double hi) {
   Integrals sum;
   const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
   for (int i = 0; i < 5; ++i) {
     const double u = mid + half * kGaussNodes[i];
-    const Vec2 d1 = first_derivative(p, u);
-    const double speed = d1.norm();
+    const double speed = d.velocity(u).norm();
     sum.length += kGaussWeights[i] * speed;
     if (speed > 0) {
-      const double k = cross(d1, second_derivative(p, u)) / (speed * speed * speed);
+      const double k = d.curvature(u);
       sum.bending += kGaussWeights[i] * k * k * speed;
     }
   }
@@ -127,14 +131,15 @@ Control control_points(const Pose2& from, const Pose2& to, double d0, double d1)
 
 // The search's objective [m], or infinity when the curvature bound is broken.
 double cost(const Control& p, const BezierSettings& settings) {
-  if (max_abs_curvature_of(p, settings.kappa_max) > settings.kappa_max) {
+  const Derivative d(p);
+  if (max_abs_curvature_of(d, settings.kappa_max) > settings.kappa_max) {
     return std::numeric_limits<double>::infinity();
   }
   constexpr int kCostPieces = 8;
   Integrals total;
   for (int i = 0; i < kCostPieces; ++i) {
     const Integrals piece =
-        integrate(p, static_cast<double>(i) / kCostPieces, static_cast<double>(i + 1) / kCostPieces);
+        integrate(d, static_cast<double>(i) / kCostPieces, static_cast<double>(i + 1) / kCostPieces);
     total.length += piece.length;
     total.bending += piece.bending;
   }
@@ -158,7 +163,7 @@ BezierCurve::BezierCurve(const std::array<Vec2, 4>& control, double heading_at_r
   cumulative_.resize(kPieces + 1, 0.0);
   for (int i = 0; i < kPieces; ++i) {
     const double lo = static_cast<double>(i) / kPieces, hi = static_cast<double>(i + 1) / kPieces;
-    cumulative_[i + 1] = cumulative_[i] + integrate(control_, lo, hi).length;
+    cumulative_[i + 1] = cumulative_[i] + integrate(Derivative(control_), lo, hi).length;
   }
   length_ = cumulative_.back();
 }
@@ -168,13 +173,14 @@ CurvePoint BezierCurve::at_parameter(double u) const {
   CurvePoint point;
   // The ends are the control points themselves, so they are exact.
   point.position = u == 0.0 ? control_[0] : u == 1.0 ? control_[3] : position(control_, u);
-  const Vec2 d1 = first_derivative(control_, u);
+  const Derivative derivative(control_);
+  const Vec2 d1 = derivative.velocity(u);
   if (d1.squaredNorm() == 0.0) {
     point.heading = heading_at_rest_;
     return point;
   }
   point.heading = std::atan2(d1.y(), d1.x());
-  point.curvature = curvature(control_, u);
+  point.curvature = derivative.curvature(u);
   return point;
 }
 
@@ -185,13 +191,14 @@ double BezierCurve::parameter_at_length(double s) const {
   const int piece = static_cast<int>(piece_end - cumulative_.begin()) - 1;
   double lo = static_cast<double>(piece) / kPieces, hi = static_cast<double>(piece + 1) / kPieces;
   const double base = lo, target = s - cumulative_[piece];
+  const Derivative derivative(control_);
   // Newton on the arc length within the piece, kept inside a shrinking bracket.
   double u = lo + (hi - lo) * target / (cumulative_[piece + 1] - cumulative_[piece]);
   for (int iteration = 0; iteration < 30; ++iteration) {
-    const double f = integrate(control_, base, u).length - target;
+    const double f = integrate(derivative, base, u).length - target;
     if (std::abs(f) < 1e-13) break;
     (f > 0 ? hi : lo) = u;
-    const double speed = first_derivative(control_, u).norm();
+    const double speed = derivative.velocity(u).norm();
     const double next = speed > 0 ? u - f / speed : lo;
     u = next > lo && next < hi ? next : (lo + hi) / 2;
   }
@@ -211,7 +218,7 @@ std::vector<CurvePoint> BezierCurve::sample(double resolution) const {
 
 double BezierCurve::max_abs_curvature() const {
   if (length_ == 0.0) return 0.0;
-  return max_abs_curvature_of(control_, std::numeric_limits<double>::infinity());
+  return max_abs_curvature_of(Derivative(control_), std::numeric_limits<double>::infinity());
 }
 
 std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, const BezierSettings& settings) {
@@ -240,7 +247,7 @@ std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, cons
   // Pattern search in log space around the best grid point; the step count
   // bound only guards against creeping along a flat valley.
   double factor = step;
-  for (int moves = 0; factor > 1.005 && moves < 200; ++moves) {
+  for (int moves = 0; factor > 1.02 && moves < 200; ++moves) {
     bool improved = false;
     for (const auto& [f0, f1] :
          {std::pair{factor, 1.0}, {1 / factor, 1.0}, {1.0, factor}, {1.0, 1 / factor}}) {
