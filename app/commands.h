@@ -15,5 +15,6 @@ core::Result<int> run_mocap_inspect(const Argv& argv);
 core::Result<int> run_mocap_space(const Argv& argv);
 core::Result<int> run_locomotion(const Argv& argv);
 core::Result<int> run_plan(const Argv& argv);
+core::Result<int> run_animate(const Argv& argv);
 
 }  // namespace eugene::app

@@ -40,6 +40,18 @@ Commands:
         model:// meshes, separated by ':'. --png draws a top view. Exit 1
         when there is no path (PLAN.json says why).
 
+  animate [SCENE] -o DIR [--roadmap FILE] [--search-path DIRS] [--quiet]
+          [--json-progress] [--full-roadmap]
+        The whole pipeline: plan, trajectory, locomotion, arms on the
+        object, residual-collision tuning, failure recovery (at most
+        planning.max_tries plans). SCENE defaults to the built-in mariachi.
+        DIR receives one BVH per actor, object.json (the object's track),
+        plan.json, top.png and report.json (stage timings, quality figures,
+        what tuning changed); it is replaced only when the run is complete.
+        When the task is impossible DIR holds only report.json saying which
+        stage failed and why, and the exit status is 1. Progress goes to
+        stderr: --quiet for none, --json-progress for one JSON object a line.
+
   --help       this text
   --version    the version
 
@@ -58,6 +70,7 @@ const Command kCommands[] = {
     {{"mocap", "space"}, eugene::app::run_mocap_space},
     {{"locomotion"}, eugene::app::run_locomotion},
     {{"plan"}, eugene::app::run_plan},
+    {{"animate"}, eugene::app::run_animate},
 };
 
 }  // namespace

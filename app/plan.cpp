@@ -42,7 +42,8 @@ exporters::TopViewContent top_view_content(const SceneJob& job, const pipeline::
 }  // namespace
 
 core::Result<int> run_plan(const Argv& argv) {
-  auto args = parse_args(argv, {"-o", "--png", "--roadmap", "--search-path"}, {"--quiet", "--json-progress", "--full-roadmap"});
+  auto args = parse_args(argv, {"-o", "--png", "--roadmap", "--search-path"},
+                         {"--quiet", "--json-progress", "--full-roadmap"});
   if (!args) return std::unexpected(args.error());
   const auto output = args->value("-o");
   if (args->positional.size() != 1 || !output) {

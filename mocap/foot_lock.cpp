@@ -10,6 +10,9 @@ namespace {
 
 using core::Vec2;
 
+// Fraction of the leg's length beyond which pins are approached softly.
+constexpr double kSoftReach = 0.97;
+
 }  // namespace
 
 void world_pose(const Skeleton& skeleton, const Pose& pose, WorldPose& world) {
@@ -73,7 +76,18 @@ void FootLocker::lock_leg(const LegRoles& leg, FootState& s, bool heel, bool toe
   if (s.correction.squaredNorm() == 0.0) return;
   stats.max_correction = std::max(stats.max_correction, s.correction.norm());
 
-  const Vec3 target(ankle.x() + s.correction.x(), ankle.y() + s.correction.y(), ankle.z());
+  Vec3 target(ankle.x() + s.correction.x(), ankle.y() + s.correction.y(), ankle.z());
+  // Soft reach: near full extension the target is drawn in smoothly instead
+  // of clamped, so a pin that falls behind (late stance) lets the knee keep
+  // a little bend and the foot slides a few millimetres, rather than the leg
+  // locking straight and snapping bent when the pin is released.
+  const Vec3& hip = world.positions[leg.hip];
+  const double reach = (world.positions[leg.knee] - hip).norm() + (ankle - world.positions[leg.knee]).norm();
+  const double soft = kSoftReach * reach, wanted = (target - hip).norm();
+  if (wanted > soft && reach > soft) {
+    const double eased = soft + (reach - soft) * (1.0 - std::exp(-(wanted - soft) / (reach - soft)));
+    target = hip + (target - hip) * (eased / wanted);
+  }
   // The pole: ahead of the knee along the pelvis's forward direction, where
   // knees bend; defined even for a straight leg.
   const Vec3 across = world.positions[roles_.left_leg.hip] - world.positions[roles_.right_leg.hip];

@@ -12,6 +12,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // One local path of the planned path, placed on σ.
 struct Piece {
   const LocalPath* path = nullptr;
+  int index = 0;              // in PlannedPath::pieces
   double sigma0 = 0.0;        // [m] σ at its start
   double extent = 0.0;        // [m] its length in σ
   std::vector<double> ratio;  // per actor, metres walked per metre of σ
@@ -193,14 +194,15 @@ core::Result<TimedPath> time_path(const PlannedPath& path, const scenes::Scene& 
 
   std::vector<Piece> pieces;
   double sigma = 0.0;
-  for (const LocalPath& local : path.pieces) {
+  for (std::size_t index = 0; index < path.pieces.size(); ++index) {
+    const LocalPath& local = path.pieces[index];
     // σ follows the farthest-walking actor, so a lone walker's speed is σ̇
     // itself and never jumps at a junction; an object-only motion uses its extent.
     double walked = 0.0;
     for (int a = 0; a < actors; ++a) walked = std::max(walked, local.curves()[a].length());
     const double extent = walked > 1e-12 ? walked : local.extent();
     if (extent <= 1e-12) continue;
-    Piece piece{&local, sigma, extent, {}};
+    Piece piece{&local, static_cast<int>(index), sigma, extent, {}};
     for (int a = 0; a < actors; ++a) piece.ratio.push_back(local.curves()[a].length() / extent);
     sigma += extent;
     pieces.push_back(std::move(piece));
@@ -213,6 +215,7 @@ core::Result<TimedPath> time_path(const PlannedPath& path, const scenes::Scene& 
   auto push_frame = [&](const Configuration& q, const Piece* piece, double s, double sigma_rate) {
     timed.frames.push_back(q);
     frame_piece.push_back(piece ? static_cast<int>(piece - pieces.data()) : 0);
+    timed.piece.push_back(piece ? piece->index : 0);
     for (int a = 0; a < actors; ++a) {
       mocap::TrajectorySample sample;
       sample.position = core::Vec2(q.actors[a].x, q.actors[a].y);

@@ -60,6 +60,9 @@ struct TimedPath {
   std::vector<Configuration> frames;        // frame n at time n / fps; first = start, last = goal
   std::vector<mocap::Trajectory> actors;    // per actor, the same frames
   std::vector<ActorMotionFigures> figures;  // per actor
+  // Per frame, the index into PlannedPath::pieces of the local path it lies
+  // on (failure recovery maps a frame back to a roadmap edge with it).
+  std::vector<int> piece;
   double duration() const { return frames.size() < 2 ? 0.0 : (frames.size() - 1) / fps; }  // [s]
 };
 

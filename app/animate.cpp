@@ -1,0 +1,227 @@
+// eugene animate: the whole pipeline on one scene, into one output folder.
+//
+// The folder is built under a temporary name beside DIR and renamed into
+// place at the end, so DIR holds either a complete run or, after a failed
+// one, only report.json saying which stage failed and why.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/commands.h"
+#include "app/scene_job.h"
+#include "core/files.h"
+#include "exporters/top_view.h"
+#include "mocap/bvh.h"
+#include "mocap/quality.h"
+#include "pipeline/run.h"
+
+namespace eugene::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::ordered_json quality_json(const pipeline::ActorAnimation& actor, const pipeline::CastMember& member,
+                                    const mocap::Trajectory& trajectory) {
+  const mocap::JointRoles& roles = member.library->roles();
+  const mocap::LocomotionResult& loco = actor.locomotion;
+  const mocap::JointContacts planted{loco.left_heel, loco.left_toe, loco.right_heel, loco.right_toe};
+  const mocap::FootSkate skate = mocap::foot_skate(actor.clip, roles, planted);
+  const mocap::PathError path = mocap::path_error(actor.clip, roles, trajectory);
+  const mocap::Continuity jumps = mocap::continuity(actor.clip);
+  const mocap::ContactHeight height = mocap::contact_height(
+      actor.clip, roles, planted, member.library->ankle_rest_height(), member.library->toe_rest_height());
+  return {
+      {"foot_skate_mm_per_frame", {{"mean", skate.mean_mm}, {"max", skate.max_mm}}},
+      {"path_error_cm", {{"rms", path.rms_cm}, {"max", path.max_cm}}},
+      {"heading_error_deg", path.max_heading_deg},
+      {"contact_height_error_m", height.max_abs_error_m},
+      {"continuity",
+       {{"max_joint_step_rad", jumps.max_joint_step_rad},
+        {"max_angular_speed_rad_s", jumps.max_angular_speed},
+        {"worst_joint", jumps.worst_joint >= 0 ? actor.clip.skeleton.joints[jumps.worst_joint].name : ""},
+        {"worst_frame", jumps.worst_frame}}},
+      {"grasp_error_mm", 1000.0 * actor.max_grasp_error()},
+      {"arm_frames_beyond_joint_limits",
+       {{"left", actor.hands[0].frames_beyond_limits()}, {"right", actor.hands[1].frames_beyond_limits()}}},
+      {"outside_hull_frames", loco.report.outside_hull_frames}};
+}
+
+nlohmann::ordered_json object_json(const pipeline::Animation& animation, const std::string& name) {
+  nlohmann::ordered_json frames = nlohmann::json::array();
+  for (const core::Transform& pose : animation.object) {
+    const core::Quat q(pose.linear());
+    frames.push_back(
+        {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.w(), q.x(), q.y(), q.z()});
+  }
+  return {{"name", name},
+          {"fps", animation.fps},
+          {"frame", "object -> world, metres, Z up"},
+          {"columns", {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"}},
+          {"frames", frames}};
+}
+
+nlohmann::ordered_json report_json(const SceneJob& job, const pipeline::RunResult& run,
+                                   double export_seconds) {
+  const pipeline::RunSeconds& s = run.seconds;
+  nlohmann::ordered_json actors = nlohmann::json::array();
+  if (run.ok) {
+    for (std::size_t a = 0; a < run.animation.actors.size(); ++a) {
+      nlohmann::ordered_json entry = {{"name", job.scene.actors[a].name}};
+      entry["quality"] = quality_json(run.animation.actors[a], job.cast.actors[a], run.timed.actors[a]);
+      actors.push_back(entry);
+    }
+  }
+  nlohmann::ordered_json tuning = nlohmann::json::array();
+  for (const pipeline::TuningAction& t : run.tuning.actions) {
+    tuning.push_back({{"actor", job.scene.actors[t.actor].name},
+                      {"chain", pipeline::to_string(t.chain)},
+                      {"frames", {t.first, t.last}},
+                      {"obstacle", t.obstacle},
+                      {"method", t.method},
+                      {"amount", t.amount}});
+  }
+  return {{"status", run.ok ? "ok" : "failed"},
+          {"failed_stage", run.failed_stage},
+          {"reason", run.reason},
+          {"scene", job.scene.name},
+          {"seed", job.scene.seed},
+          {"eugene_version", EUGENE_VERSION},
+          {"frames", run.ok ? run.timed.frames.size() : 0},
+          {"fps", job.scene.fps},
+          {"tries", run.tries},
+          {"notes", run.notes},
+          {"roadmap",
+           {{"note", run.plan.roadmap_note},
+            {"nodes", run.plan.roadmap.nodes},
+            {"edges", run.plan.roadmap.edges}}},
+          // The rows of the thesis' Tables 4.2-4.6.
+          {"timings_s",
+           {{"roadmap_learning", s.roadmap_learning},
+            {"path", s.path},
+            {"trajectory", s.trajectory},
+            {"locomotion", s.locomotion},
+            {"manipulation", s.manipulation},
+            {"residual_collisions", s.residual_collisions},
+            {"export", export_seconds},
+            {"total_without_learning", s.total() - s.roadmap_learning + export_seconds}}},
+          {"residual_collision_frames",
+           {{"before_tuning", run.tuning.colliding_frames_before},
+            {"after_tuning", run.tuning.colliding_frames_after}}},
+          {"tuning", tuning},
+          {"actors", actors}};
+}
+
+core::Result<void> write_outputs(const fs::path& dir, const SceneJob& job, const pipeline::RunResult& run) {
+  for (std::size_t a = 0; a < run.animation.actors.size(); ++a) {
+    if (auto saved = mocap::save_bvh(dir / (job.scene.actors[a].name + ".bvh"), run.animation.actors[a].clip);
+        !saved)
+      return saved;
+  }
+  if (auto written = core::write_file_atomic(
+          dir / "object.json", object_json(run.animation, job.scene.object.name).dump(1) + "\n");
+      !written)
+    return written;
+  const auto plan = plan_json(job, run.plan, &run.timed, run.seconds.trajectory);
+  if (auto written = core::write_file_atomic(dir / "plan.json", plan.dump(1) + "\n"); !written)
+    return written;
+  exporters::TopViewContent view;
+  for (std::size_t a = 0; a < run.timed.actors.size(); ++a) {
+    exporters::TopViewPath path;
+    path.radius = job.scene.actors[a].radius;
+    for (const auto& sample : run.timed.actors[a].samples) {
+      path.points.push_back(sample.position);
+      path.headings.push_back(sample.heading);
+    }
+    view.actors.push_back(std::move(path));
+  }
+  view.object_poses = run.animation.object;
+  return exporters::save_top_view(dir / "top.png", job.scene, view);
+}
+
+// Replaces `dir` by `staged` (both in the same parent folder).
+core::Result<void> move_into_place(const fs::path& staged, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
+  const bool had = fs::exists(dir);
+  if (had) fs::rename(dir, old, ec);
+  if (!ec) fs::rename(staged, dir, ec);
+  if (ec) {
+    if (had && !fs::exists(dir)) fs::rename(old, dir);
+    fs::remove_all(staged);
+    return core::fail(core::ErrorCode::kCannotWrite, "cannot move the outputs into place: " + ec.message(),
+                      dir.string());
+  }
+  if (had) fs::remove_all(old, ec);
+  return {};
+}
+
+}  // namespace
+
+core::Result<int> run_animate(const Argv& argv) {
+  auto args = parse_args(argv, {"-o", "--roadmap", "--search-path"},
+                         {"--quiet", "--json-progress", "--full-roadmap"});
+  if (!args) return std::unexpected(args.error());
+  const auto output = args->value("-o");
+  if (args->positional.size() > 1 || !output) {
+    return core::fail(core::ErrorCode::kUsage,
+                      "usage: eugene animate [SCENE] -o DIR [--roadmap FILE] [--search-path DIRS] [--quiet] "
+                      "[--json-progress] [--full-roadmap]");
+  }
+  const Progress progress(*args);
+  auto job = load_scene_job(args->positional.empty() ? "mariachi" : args->positional[0], *args, progress);
+  if (!job) return std::unexpected(job.error());
+
+  auto run = pipeline::run(
+      job->scene, job->cast, job->planner,
+      [&](const std::string& stage, const std::string& detail) { progress.stage(stage, detail); });
+  if (!run) return std::unexpected(run.error());
+
+  const fs::path dir = *output;
+  std::error_code ec;
+  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
+  const fs::path staged = dir.string() + ".partial-" + std::to_string(::getpid());
+  fs::remove_all(staged, ec);
+  if (!fs::create_directory(staged, ec))
+    return core::fail(core::ErrorCode::kCannotWrite, "cannot create the output folder: " + ec.message(),
+                      staged.string());
+
+  double export_seconds = 0.0;
+  if (run->ok) {
+    progress.stage("export", dir.string());
+    const auto begin = std::chrono::steady_clock::now();
+    if (auto written = write_outputs(staged, *job, *run); !written) {
+      fs::remove_all(staged, ec);
+      return std::unexpected(written.error());
+    }
+    export_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  }
+  const auto report = report_json(*job, *run, export_seconds);
+  if (auto written = core::write_file_atomic(staged / "report.json", report.dump(2) + "\n"); !written) {
+    fs::remove_all(staged, ec);
+    return std::unexpected(written.error());
+  }
+  if (auto moved = move_into_place(staged, dir); !moved) return std::unexpected(moved.error());
+
+  if (!run->ok) {
+    std::fprintf(stderr, "eugene animate: %s failed: %s\n", run->failed_stage.c_str(), run->reason.c_str());
+    return 1;
+  }
+  if (!progress.quiet()) {
+    const pipeline::RunSeconds& s = run->seconds;
+    std::printf("%s: %zu frames at %g fps in %d tr%s; residual collisions %d -> %d; outputs in %s\n",
+                job->scene.name.c_str(), run->timed.frames.size(), job->scene.fps, run->tries,
+                run->tries == 1 ? "y" : "ies", run->tuning.colliding_frames_before,
+                run->tuning.colliding_frames_after, dir.c_str());
+    std::printf(
+        "roadmap %.3f s (%s), path %.4f s, trajectory %.4f s, locomotion %.4f s, manipulation %.4f s, "
+        "residual collisions %.4f s, export %.4f s\n",
+        s.roadmap_learning, run->plan.roadmap_note.c_str(), s.path, s.trajectory, s.locomotion,
+        s.manipulation, s.residual_collisions, export_seconds);
+  }
+  return 0;
+}
+
+}  // namespace eugene::app

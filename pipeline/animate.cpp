@@ -1,0 +1,133 @@
+#include "pipeline/animate.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "pipeline/manipulation.h"
+
+namespace eugene::pipeline {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point begin) {
+  return std::chrono::duration<double>(Clock::now() - begin).count();
+}
+
+int hand_index(scenes::Hand hand) { return hand == scenes::Hand::kLeft ? 0 : 1; }
+
+}  // namespace
+
+double ActorAnimation::max_grasp_error() const {
+  double worst = 0.0;
+  for (const HandTrack& hand : hands)
+    for (double e : hand.error) worst = std::max(worst, e);
+  return worst;
+}
+
+int HandTrack::frames_beyond_limits() const {
+  return static_cast<int>(std::count(beyond_limits.begin(), beyond_limits.end(), 1));
+}
+
+namespace {
+
+// Where no swivel is within the limits the IK keeps the elbow where it was,
+// so the swivel drifts and jumps back when the limits allow it again; instead
+// the run is bridged: the swivel goes linearly from the last feasible value
+// before it to the first after it (the motion is known in advance).
+void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, HandTrack& hand) {
+  ActorAnimation& animated = animation.actors[actor];
+  const retarget::SkeletonArm& arm = cast.actors[actor].arm(hand.grasp.hand);
+  const int frames = animation.frame_count();
+  for (int first = 0; first < frames;) {
+    if (!hand.beyond_limits[first]) {
+      ++first;
+      continue;
+    }
+    int last = first;
+    while (last + 1 < frames && hand.beyond_limits[last + 1]) ++last;
+    const double before =
+        first > 0 ? hand.swivel[first - 1] : hand.swivel[last + 1 < frames ? last + 1 : first];
+    const double after = last + 1 < frames ? hand.swivel[last + 1] : before;
+    for (int f = first; f <= last; ++f) {
+      const double t = static_cast<double>(f - first + 1) / (last - first + 2);
+      const GraspResult result =
+          solve_grasp(arm, animated.clip.skeleton, palm_world(animation.object[f], hand.grasp),
+                      (1 - t) * before + t * after, animated.clip.frames[f], true);
+      hand.swivel[f] = result.swivel;
+      hand.error[f] = result.error;
+    }
+    first = last + 1;
+  }
+}
+
+}  // namespace
+
+core::Result<Animation> animate(const TimedPath& timed, const scenes::Scene& scene, const Cast& cast,
+                                StageSeconds* seconds) {
+  Animation animation;
+  animation.fps = timed.fps;
+  for (const Configuration& q : timed.frames) {
+    core::Transform pose = core::Transform::Identity();
+    pose.linear() = q.object_rotation.toRotationMatrix();
+    pose.translation() = q.object_position;
+    animation.object.push_back(pose);
+  }
+  auto begin = Clock::now();
+  for (std::size_t a = 0; a < scene.actors.size(); ++a) {
+    auto locomotion = mocap::animate_locomotion(timed.actors[a], *cast.actors[a].library);
+    if (!locomotion) return std::unexpected(locomotion.error());
+    ActorAnimation actor;
+    actor.clip = locomotion->clip;
+    actor.clip.name = scene.actors[a].name;
+    actor.locomotion = std::move(*locomotion);
+    animation.actors.push_back(std::move(actor));
+  }
+  if (seconds) seconds->locomotion = seconds_since(begin);
+
+  begin = Clock::now();
+  for (const scenes::Grasp& grasp : scene.object.grasps) {
+    HandTrack& hand = animation.actors[grasp.actor].hands[hand_index(grasp.hand)];
+    hand.holds = true;
+    hand.grasp = grasp;
+  }
+  const int frames = animation.frame_count();
+  for (std::size_t a = 0; a < animation.actors.size(); ++a) {
+    ActorAnimation& actor = animation.actors[a];
+    for (auto& hand : actor.hands) {
+      if (!hand.holds) continue;
+      hand.swivel.assign(frames, 0.0);
+      hand.error.assign(frames, 0.0);
+      hand.beyond_limits.assign(frames, 0);
+    }
+    for (int f = 0; f < frames; ++f) resolve_grasps(animation, cast, static_cast<int>(a), f);
+    for (auto& hand : actor.hands)
+      if (hand.holds) bridge_infeasible_runs(animation, cast, static_cast<int>(a), hand);
+  }
+  if (seconds) seconds->manipulation = seconds_since(begin);
+  return animation;
+}
+
+void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame) {
+  ActorAnimation& animated = animation.actors[actor];
+  const CastMember& member = cast.actors[actor];
+  const mocap::Skeleton& skeleton = animated.clip.skeleton;
+  std::vector<core::Transform> previous;
+  if (frame > 0) mocap::forward_kinematics(skeleton, animated.clip.frames[frame - 1], previous);
+  for (int h = 0; h < 2; ++h) {
+    HandTrack& hand = animated.hands[h];
+    if (!hand.holds) continue;
+    const retarget::SkeletonArm& arm = member.arm(hand.grasp.hand);
+    const core::Transform palm = palm_world(animation.object[frame], hand.grasp);
+    mocap::Pose& pose = animated.clip.frames[frame];
+    // Elbow-down to begin with, then where the elbow was.
+    const GraspResult result =
+        frame > 0 ? follow_grasp(arm, skeleton, palm, previous[arm.elbow].translation(), pose)
+                  : solve_grasp(arm, skeleton, palm, 0.0, pose);
+    hand.swivel[frame] = result.swivel;
+    hand.error[frame] = result.error;
+    hand.beyond_limits[frame] = result.status == retarget::ArmIkStatus::kNoFeasibleSwivel;
+  }
+}
+
+}  // namespace eugene::pipeline

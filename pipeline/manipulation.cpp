@@ -1,0 +1,81 @@
+#include "pipeline/manipulation.h"
+
+namespace eugene::pipeline {
+
+core::Mat3 grasp_to_hand(const retarget::SkeletonArm& arm) {
+  core::Vec3 fingers = arm.chain.hand.norm() > 1e-9 ? arm.chain.hand : arm.chain.forearm;
+  fingers.normalize();
+  core::Vec3 palm = -core::Vec3::UnitZ();
+  palm = (palm - palm.dot(fingers) * fingers);
+  // A hand pointing straight down at rest has no "down" palm: use forward.
+  if (palm.norm() < 1e-6) palm = core::Vec3::UnitX() - core::Vec3::UnitX().dot(fingers) * fingers;
+  palm.normalize();
+  core::Mat3 columns;
+  columns.col(0) = fingers;
+  columns.col(1) = palm.cross(fingers);
+  columns.col(2) = palm;
+  return columns;
+}
+
+core::Transform hand_target(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
+                            const mocap::Pose& pose, const core::Transform& palm_world) {
+  core::Transform wrist_world = palm_world;
+  wrist_world.linear() = palm_world.linear() * grasp_to_hand(arm).transpose();
+  return retarget::chain_frame(arm, skeleton, pose).inverse() * wrist_world;
+}
+
+namespace {
+
+retarget::ArmIkSolution solve(const retarget::ArmChain& chain, const core::Transform& target, double swivel,
+                              bool exact) {
+  return exact ? retarget::solve_arm_ik_at_swivel(chain, target, swivel)
+               : retarget::solve_arm_ik(chain, target, swivel);
+}
+
+bool reached(retarget::ArmIkStatus status) {
+  return status != retarget::ArmIkStatus::kTooFar && status != retarget::ArmIkStatus::kTooClose;
+}
+
+}  // namespace
+
+GraspResult solve_grasp(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
+                        const core::Transform& palm_world, double preferred_swivel, mocap::Pose& pose,
+                        bool exact) {
+  const core::Transform target = hand_target(arm, skeleton, pose, palm_world);
+  retarget::ArmIkSolution solution = solve(arm.chain, target, preferred_swivel, exact);
+  GraspResult result;
+  result.status = solution.status;
+  if (!reached(solution.status)) {
+    // Out of reach: the palm goes as far as it can along the line from the
+    // shoulder, so the miss is small, visible and measured (never a T-pose).
+    const bool too_far = solution.status == retarget::ArmIkStatus::kTooFar;
+    double ok = too_far ? 0.0 : 4.0, bad = 1.0;
+    core::Transform moved = target;
+    for (int i = 0; i < 40; ++i) {
+      const double t = 0.5 * (ok + bad);
+      moved.translation() = arm.chain.shoulder + t * (target.translation() - arm.chain.shoulder);
+      const retarget::ArmIkSolution trial = solve(arm.chain, moved, preferred_swivel, exact);
+      if (reached(trial.status)) {
+        ok = t;
+        solution = trial;
+      } else {
+        bad = t;
+      }
+    }
+  }
+  result.swivel = solution.swivel;
+  retarget::write_arm_pose(arm, solution, pose);
+  result.error = (retarget::hand_frame(arm, skeleton, pose).translation() - palm_world.translation()).norm();
+  return result;
+}
+
+GraspResult follow_grasp(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
+                         const core::Transform& palm_world, const core::Vec3& previous_elbow,
+                         mocap::Pose& pose) {
+  const core::Transform target = hand_target(arm, skeleton, pose, palm_world);
+  const core::Vec3 wrist = target * (-arm.chain.hand);
+  const core::Vec3 elbow = retarget::chain_frame(arm, skeleton, pose).inverse() * previous_elbow;
+  return solve_grasp(arm, skeleton, palm_world, retarget::swivel_of(arm.chain, elbow, wrist), pose);
+}
+
+}  // namespace eugene::pipeline

@@ -1,0 +1,440 @@
+#include "pipeline/tuning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <set>
+
+#include "pipeline/manipulation.h"
+#include "scenes/collision_world.h"
+
+namespace eugene::pipeline {
+namespace {
+
+using core::Quat;
+using core::Transform;
+using core::Vec3;
+
+constexpr double kGraspTolerance = 1e-3;  // [m] a hand further than this from its grasp frame has let go
+
+struct ActorBody {
+  BodyModel body;
+  std::vector<scenes::Probe> probes;  // one capsule per part
+};
+
+struct Block {
+  int first = 0, last = 0;
+  std::string obstacle;
+};
+
+// 1 inside [first, last], a smoothstep ramp over `blend` frames on each side, 0 beyond.
+double profile(int f, const Block& block, int blend) {
+  if (f >= block.first && f <= block.last) return 1.0;
+  const int d = f < block.first ? block.first - f : f - block.last;
+  if (d > blend) return 0.0;
+  const double t = 1.0 - static_cast<double>(d) / (blend + 1);
+  return t * t * (3 - 2 * t);
+}
+
+int hand_slot(BodyChain chain) { return chain == BodyChain::kLeftArm ? 0 : 1; }
+
+}  // namespace
+
+struct ResidualChecker::Impl {
+  scenes::CollisionWorld world;
+  std::vector<ActorBody> actors;
+  ReducedModel model;
+  std::vector<Transform> joint_world;  // scratch
+};
+
+ResidualChecker::ResidualChecker(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ResidualChecker::ResidualChecker(ResidualChecker&&) noexcept = default;
+ResidualChecker& ResidualChecker::operator=(ResidualChecker&&) noexcept = default;
+ResidualChecker::~ResidualChecker() = default;
+
+core::Result<ResidualChecker> ResidualChecker::make(const scenes::Scene& scene, const Cast& cast) {
+  auto world = scenes::CollisionWorld::build(scene.environment);
+  if (!world) return std::unexpected(world.error());
+  auto model = ReducedModel::make(scene, reach_models(cast));
+  if (!model) return std::unexpected(model.error());
+  std::vector<ActorBody> actors;
+  for (const CastMember& member : cast.actors) {
+    auto body = BodyModel::fit(member.library->skeleton(), member.library->roles());
+    if (!body) return std::unexpected(body.error());
+    ActorBody actor{std::move(*body), {}};
+    for (int p = 0; p < static_cast<int>(actor.body.parts().size()); ++p) {
+      auto probe = scenes::Probe::make(actor.body.capsule(p));
+      if (!probe) return std::unexpected(probe.error());
+      actor.probes.push_back(std::move(*probe));
+    }
+    actors.push_back(std::move(actor));
+  }
+  return ResidualChecker(
+      std::make_unique<Impl>(Impl{std::move(*world), std::move(actors), std::move(*model), {}}));
+}
+
+const BodyModel& ResidualChecker::body(int actor) const { return impl_->actors[actor].body; }
+
+std::optional<std::string> ResidualChecker::collision(const Animation& animation, int actor, int frame,
+                                                      std::optional<BodyChain> chain) {
+  const mocap::Clip& clip = animation.actors[actor].clip;
+  mocap::forward_kinematics(clip.skeleton, clip.frames[frame], impl_->joint_world);
+  ActorBody& body = impl_->actors[actor];
+  for (int p = 0; p < static_cast<int>(body.probes.size()); ++p) {
+    if (chain && body.body.parts()[p].chain != *chain) continue;
+    if (auto hit = impl_->world.collides(body.probes[p], body.body.part_pose(p, impl_->joint_world))) {
+      return std::string(*hit);
+    }
+  }
+  return std::nullopt;
+}
+
+bool ResidualChecker::object_valid(const Animation&, const TimedPath& timed, int frame,
+                                   const Transform& pose) {
+  Configuration q = timed.frames[frame];
+  q.object_position = pose.translation();
+  q.object_rotation = Quat(pose.linear()).normalized();
+  return !impl_->model.link_break(q) && !impl_->model.collision(q, false);
+}
+
+int count_colliding_frames(const Animation& animation, ResidualChecker& checker) {
+  int count = 0;
+  for (int f = 0; f < animation.frame_count(); ++f) {
+    bool hit = false;
+    for (int a = 0; a < static_cast<int>(animation.actors.size()) && !hit; ++a)
+      hit = checker.collision(animation, a, f).has_value();
+    count += hit;
+  }
+  return count;
+}
+
+namespace {
+
+// The tuning of one actor's blocks; every change goes through a trial on a
+// copy of the frames it touches, so a failed attempt leaves nothing behind.
+class Tuner {
+ public:
+  Tuner(Animation& animation, const TimedPath& timed, const Cast& cast, ResidualChecker& checker,
+        core::Rng& rng, const TuningSettings& settings)
+      : animation_(animation),
+        timed_(timed),
+        cast_(cast),
+        checker_(checker),
+        rng_(rng),
+        settings_(settings),
+        blend_(std::max(1, static_cast<int>(std::lround(settings.blend * animation.fps)))) {}
+
+  void run(TuningReport& report) {
+    for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a) {
+      // The spine first: bending it moves the arms, which are tuned after.
+      for (BodyChain chain :
+           {BodyChain::kSpineHead, BodyChain::kLeftArm, BodyChain::kRightArm, BodyChain::kLegs}) {
+        for (const Block& block : blocks(a, chain)) report.actions.push_back(solve(a, chain, block, report));
+      }
+    }
+  }
+
+ private:
+  struct Saved {
+    int first = 0;
+    std::vector<std::vector<mocap::Pose>> poses;  // per actor, frames first..
+    std::vector<std::array<std::vector<double>, 2>> swivel, error;
+    std::vector<Transform> object;
+  };
+
+  int frames() const { return animation_.frame_count(); }
+  int lo(const Block& b) const { return std::max(0, b.first - blend_); }
+  int hi(const Block& b) const { return std::min(frames() - 1, b.last + blend_); }
+
+  std::vector<Block> blocks(int actor, BodyChain chain) {
+    std::vector<Block> found;
+    for (int f = 0; f < frames(); ++f) {
+      auto hit = checker_.collision(animation_, actor, f, chain);
+      if (!hit) continue;
+      if (!found.empty() && f - found.back().last <= settings_.merge_gap) {
+        found.back().last = f;
+      } else {
+        found.push_back({f, f, *hit});
+      }
+    }
+    return found;
+  }
+
+  Saved save(int first, int last) const {
+    Saved s;
+    s.first = first;
+    for (const ActorAnimation& actor : animation_.actors) {
+      s.poses.emplace_back(actor.clip.frames.begin() + first, actor.clip.frames.begin() + last + 1);
+      std::array<std::vector<double>, 2> sw, er;
+      for (int h = 0; h < 2; ++h) {
+        if (!actor.hands[h].holds) continue;
+        sw[h].assign(actor.hands[h].swivel.begin() + first, actor.hands[h].swivel.begin() + last + 1);
+        er[h].assign(actor.hands[h].error.begin() + first, actor.hands[h].error.begin() + last + 1);
+      }
+      s.swivel.push_back(sw), s.error.push_back(er);
+    }
+    s.object.assign(animation_.object.begin() + first, animation_.object.begin() + last + 1);
+    return s;
+  }
+
+  void restore(const Saved& s) {
+    for (std::size_t a = 0; a < animation_.actors.size(); ++a) {
+      ActorAnimation& actor = animation_.actors[a];
+      std::copy(s.poses[a].begin(), s.poses[a].end(), actor.clip.frames.begin() + s.first);
+      for (int h = 0; h < 2; ++h) {
+        if (!actor.hands[h].holds) continue;
+        std::copy(s.swivel[a][h].begin(), s.swivel[a][h].end(), actor.hands[h].swivel.begin() + s.first);
+        std::copy(s.error[a][h].begin(), s.error[a][h].end(), actor.hands[h].error.begin() + s.first);
+      }
+    }
+    std::copy(s.object.begin(), s.object.end(), animation_.object.begin() + s.first);
+  }
+
+  // Whether frames [first, last] are clear for what tuning may change: every
+  // chain of every actor but the legs, hands on their grasps.
+  bool clear(int first, int last) {
+    for (int f = first; f <= last; ++f) {
+      for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a) {
+        for (BodyChain chain : {BodyChain::kSpineHead, BodyChain::kLeftArm, BodyChain::kRightArm}) {
+          if (checker_.collision(animation_, a, f, chain)) return false;
+        }
+        for (const HandTrack& hand : animation_.actors[a].hands)
+          if (hand.holds && hand.error[f] > kGraspTolerance) return false;
+      }
+    }
+    return true;
+  }
+
+  // A change of frame f by weight w; false when it made the frame invalid
+  // in a way the collision check does not see (an object outside reach).
+  using Change = std::function<bool(int, double)>;
+
+  // Whether the change clears the block at full weight; nothing is kept.
+  bool clears(const Block& block, const Change& change) {
+    const Saved saved = save(block.first, block.last);
+    bool ok = true;
+    for (int f = block.first; f <= block.last; ++f) ok = change(f, 1.0) && ok;
+    ok = ok && clear(block.first, block.last);
+    restore(saved);
+    return ok;
+  }
+
+  // Applies the change over the block, blended in and out, and keeps it when
+  // everything is clear afterwards; otherwise the frames are put back.
+  bool apply(const Block& block, const Change& change) {
+    const int first = lo(block), last = hi(block);
+    const Saved saved = save(first, last);
+    bool ok = true;
+    for (int f = first; f <= last; ++f) ok = change(f, profile(f, block, blend_)) && ok;
+    if (ok && clear(first, last)) return true;
+    restore(saved);
+    return false;
+  }
+
+  // Smallest x in (0, max] for which test(x) holds, assuming monotonicity; nullopt when test(max) fails.
+  static std::optional<double> smallest(double max, const std::function<bool(double)>& test) {
+    if (!test(max)) return std::nullopt;
+    double bad = 0.0, good = max;
+    for (int i = 0; i < 10; ++i) {
+      const double mid = 0.5 * (bad + good);
+      (test(mid) ? good : bad) = mid;
+    }
+    return good;
+  }
+
+  void resolve_all(int f) {
+    for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a)
+      resolve_grasps(animation_, cast_, a, f);
+  }
+
+  TuningAction solve(int actor, BodyChain chain, const Block& block, TuningReport& report) {
+    TuningAction action{actor, chain, block.first, block.last, block.obstacle, "unsolved", 0.0};
+    // An earlier block's change may have cleared this one already.
+    bool still = false;
+    for (int f = block.first; f <= block.last && !still; ++f)
+      still = checker_.collision(animation_, actor, f, chain).has_value();
+    if (!still) {
+      action.method = "cleared by an earlier change";
+      return action;
+    }
+    if (chain == BodyChain::kSpineHead) {
+      if (auto bend = bend_spine(actor, block)) action.method = "spine-head bend", action.amount = *bend;
+    } else if (chain != BodyChain::kLegs) {
+      const HandTrack& hand = animation_.actors[actor].hands[hand_slot(chain)];
+      if (hand.holds) {
+        if (auto turn = swivel(actor, chain, block)) {
+          action.method = "swivel", action.amount = *turn;
+        } else if (auto shift = move_object(block)) {
+          action.method = "object re-sampling", action.amount = *shift;
+        }
+      } else if (auto warp = warp_free_arm(actor, chain, block)) {
+        action.method = "random + warp", action.amount = *warp;
+      }
+    }
+    if (action.method == "unsolved") {
+      std::set<int> pieces(report.unsolved_pieces.begin(), report.unsolved_pieces.end());
+      for (int f = block.first; f <= block.last; ++f) pieces.insert(timed_.piece[f]);
+      report.unsolved_pieces.assign(pieces.begin(), pieces.end());
+    }
+    return action;
+  }
+
+  std::optional<double> swivel(int actor, BodyChain chain, const Block& block) {
+    ActorAnimation& animated = animation_.actors[actor];
+    HandTrack& hand = animated.hands[hand_slot(chain)];
+    const retarget::SkeletonArm& arm = cast_.actors[actor].arm(hand.grasp.hand);
+    const std::vector<double> original = hand.swivel;
+    auto change_by = [&](double delta) -> Change {
+      return [&, delta](int f, double w) {
+        const GraspResult result =
+            solve_grasp(arm, animated.clip.skeleton, palm_world(animation_.object[f], hand.grasp),
+                        original[f] + delta * w, animated.clip.frames[f]);
+        hand.swivel[f] = result.swivel;
+        hand.error[f] = result.error;
+        return true;
+      };
+    };
+    // Nearest first, both ways round the shoulder–wrist axis.
+    for (int k = 1; k * settings_.swivel_step <= settings_.max_swivel_change; ++k) {
+      for (double sign : {1.0, -1.0}) {
+        const double delta = sign * k * settings_.swivel_step;
+        if (clears(block, change_by(delta)) && apply(block, change_by(delta))) return std::abs(delta);
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::optional<double> bend_spine(int actor, const Block& block) {
+    ActorAnimation& animated = animation_.actors[actor];
+    const mocap::JointRoles& roles = cast_.actors[actor].library->roles();
+    std::vector<int> joints = roles.spine;
+    if (roles.neck >= 0) joints.push_back(roles.neck);
+    if (roles.head >= 0) joints.push_back(roles.head);
+    if (joints.empty()) return std::nullopt;
+    const std::vector<mocap::Pose> original = animated.clip.frames;
+    // Axes in the actor's heading frame: about its left axis bends forward
+    // (and back), about its forward axis sideways.
+    const std::array<std::pair<Vec3, double>, 4> directions = {
+        std::pair{Vec3::UnitY(), 1.0}, {Vec3::UnitX(), 1.0}, {Vec3::UnitX(), -1.0}, {Vec3::UnitY(), -1.0}};
+    auto bend = [&](const Vec3& local_axis, double angle) -> Change {
+      return [&, local_axis, angle](int f, double w) {
+        mocap::Pose pose = original[f];
+        const double heading = timed_.actors[actor].samples[f].heading;
+        const Vec3 axis = Eigen::AngleAxisd(heading, Vec3::UnitZ()) * local_axis;
+        const double share = angle * w / static_cast<double>(joints.size());
+        for (int j : joints) {
+          const std::vector<Transform> world = mocap::forward_kinematics(animated.clip.skeleton, pose);
+          const int parent = animated.clip.skeleton.joints[j].parent;
+          const core::Mat3 parent_rotation =
+              parent >= 0 ? core::Mat3(world[parent].linear()) : core::Mat3::Identity();
+          pose.rotations[j] =
+              (Quat(Eigen::AngleAxisd(share, parent_rotation.transpose() * axis)) * pose.rotations[j])
+                  .normalized();
+        }
+        animated.clip.frames[f] = pose;
+        resolve_all(f);
+        return true;
+      };
+    };
+    std::optional<std::pair<Vec3, double>> best;
+    for (const auto& [axis, sign] : directions) {
+      const Vec3 a = axis;
+      const double s = sign;
+      auto angle = smallest(settings_.max_bend, [&](double x) { return clears(block, bend(a, s * x)); });
+      if (angle && (!best || *angle < std::abs(best->second))) best = std::pair{a, s * *angle};
+    }
+    if (!best) return std::nullopt;
+    if (!apply(block, bend(best->first, best->second))) return std::nullopt;
+    return std::abs(best->second);
+  }
+
+  std::optional<double> move_object(const Block& block) {
+    const std::vector<Transform> original = animation_.object;
+    struct Offset {
+      Vec3 shift;
+      double yaw = 0.0;
+      double size = 0.0;
+    };
+    std::vector<Offset> offsets;
+    for (int i = 0; i < settings_.object_tries; ++i) {
+      Offset o;
+      o.shift = Vec3(rng_.uniform(-1, 1), rng_.uniform(-1, 1), rng_.uniform(-1, 1)) * settings_.object_shift;
+      o.yaw = rng_.uniform(-1, 1) * settings_.object_turn;
+      o.size = o.shift.norm() + 0.3 * std::abs(o.yaw);
+      offsets.push_back(o);
+    }
+    std::stable_sort(offsets.begin(), offsets.end(),
+                     [](const Offset& a, const Offset& b) { return a.size < b.size; });
+    auto move = [&](const Offset& o) -> Change {
+      return [&, o](int f, double w) {
+        Transform pose = original[f];
+        pose.translation() += w * o.shift;
+        pose.linear() = Eigen::AngleAxisd(w * o.yaw, Vec3::UnitZ()).toRotationMatrix() * pose.linear();
+        animation_.object[f] = pose;
+        resolve_all(f);
+        return checker_.object_valid(animation_, timed_, f, pose);
+      };
+    };
+    for (const Offset& o : offsets) {
+      if (clears(block, move(o)) && apply(block, move(o))) return o.shift.norm();
+    }
+    return std::nullopt;
+  }
+
+  std::optional<double> warp_free_arm(int actor, BodyChain chain, const Block& block) {
+    ActorAnimation& animated = animation_.actors[actor];
+    const retarget::SkeletonArm& arm =
+        cast_.actors[actor].arm(chain == BodyChain::kLeftArm ? scenes::Hand::kLeft : scenes::Hand::kRight);
+    const std::vector<mocap::Pose> original = animated.clip.frames;
+    const int mid = (block.first + block.last) / 2;
+    std::vector<retarget::ArmConfiguration> candidates;
+    for (int i = 0; i < settings_.random_arm_tries; ++i)
+      candidates.push_back(retarget::random_arm_configuration(arm.chain, rng_));
+    auto distance = [&](const retarget::ArmConfiguration& c) {
+      const mocap::Pose& p = original[mid];
+      return core::rotation_angle_between(p.rotations[arm.shoulder], c.shoulder) +
+             core::rotation_angle_between(p.rotations[arm.elbow],
+                                          Quat(Eigen::AngleAxisd(c.elbow_angle, arm.chain.elbow_axis))) +
+             core::rotation_angle_between(p.rotations[arm.wrist], c.wrist);
+    };
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+    auto warp = [&](const retarget::ArmConfiguration& c, double amount) -> Change {
+      return [&, c, amount](int f, double w) {
+        mocap::Pose& pose = animated.clip.frames[f];
+        const double t = amount * w;
+        pose.rotations[arm.shoulder] = original[f].rotations[arm.shoulder].slerp(t, c.shoulder);
+        pose.rotations[arm.elbow] = original[f].rotations[arm.elbow].slerp(
+            t, Quat(Eigen::AngleAxisd(c.elbow_angle, arm.chain.elbow_axis)));
+        pose.rotations[arm.wrist] = original[f].rotations[arm.wrist].slerp(t, c.wrist);
+        return true;
+      };
+    };
+    for (const auto& c : candidates) {
+      auto amount = smallest(1.0, [&](double x) { return clears(block, warp(c, x)); });
+      if (amount && apply(block, warp(c, *amount))) return *amount;
+    }
+    return std::nullopt;
+  }
+
+  Animation& animation_;
+  const TimedPath& timed_;
+  const Cast& cast_;
+  ResidualChecker& checker_;
+  core::Rng& rng_;
+  const TuningSettings& settings_;
+  int blend_;
+};
+
+}  // namespace
+
+TuningReport tune(Animation& animation, const TimedPath& timed, const Cast& cast, ResidualChecker& checker,
+                  core::Rng& rng, const TuningSettings& settings) {
+  TuningReport report;
+  report.colliding_frames_before = count_colliding_frames(animation, checker);
+  if (report.colliding_frames_before > 0) Tuner(animation, timed, cast, checker, rng, settings).run(report);
+  report.colliding_frames_after = count_colliding_frames(animation, checker);
+  return report;
+}
+
+}  // namespace eugene::pipeline

@@ -1,0 +1,93 @@
+#pragma once
+// Tuning (thesis 4.3.3.3, Algorithm 4.1's TuneAnimation): the full body of
+// every actor (BodyModel capsules) is checked against the environment at
+// every frame; colliding frames are grouped into blocks per kinematic chain
+// and each block is solved by the cheapest change that clears it, blended in
+// and out over `blend` seconds so the motion stays smooth:
+//  - an arm holding the object: another swivel angle (the hand stays on its
+//    grasp frame); if none clears, the object pose is re-sampled nearby
+//    within the carriers' reach (RLG style) and the arms re-solved;
+//  - a free arm: a random collision-free configuration of the chain within
+//    its joint limits, warped toward by the smallest amount that clears
+//    (bisection);
+//  - spine–head: the spine, neck and head bend together, forward, sideways
+//    or back, by the smallest angle that clears (bisection);
+//  - the legs cannot be tuned: the block is left for failure recovery.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "pipeline/animate.h"
+#include "pipeline/body_model.h"
+#include "pipeline/cast.h"
+#include "pipeline/reduced_model.h"
+
+namespace eugene::pipeline {
+
+struct TuningSettings {
+  double blend = 0.3;                                  // [s] blend-in and blend-out around a block
+  int merge_gap = 3;                                   // [frames] blocks closer than this are one
+  double swivel_step = core::deg_to_rad(5.0);          // [rad] swivel search step
+  double max_swivel_change = core::deg_to_rad(150.0);  // [rad]
+  double max_bend = core::deg_to_rad(45.0);            // [rad] spine + neck + head together
+  int random_arm_tries = 64;                           // free-arm configurations drawn per block
+  int object_tries = 200;                              // object poses drawn per block
+  double object_shift = 0.12;                          // [m] largest object displacement tried
+  double object_turn = core::deg_to_rad(20.0);         // [rad] largest object yaw change tried
+};
+
+struct TuningAction {
+  int actor = 0;
+  BodyChain chain = BodyChain::kSpineHead;
+  int first = 0, last = 0;  // frames of the block (blend frames excluded)
+  std::string obstacle;     // what the chain hit first
+  // "swivel", "object re-sampling", "random + warp", "spine-head bend", or
+  // "unsolved" (the block goes to failure recovery).
+  std::string method;
+  double amount = 0.0;  // [rad] swivel change or bend; [m] object shift; [1] warp fraction
+};
+
+struct TuningReport {
+  int colliding_frames_before = 0;  // frames where any body part of any actor touches the environment
+  int colliding_frames_after = 0;
+  std::vector<TuningAction> actions;
+  std::vector<int> unsolved_pieces;  // PlannedPath piece indices of unsolved blocks (for recovery)
+  bool solved() const { return unsolved_pieces.empty() && colliding_frames_after == 0; }
+};
+
+// The environment and every actor's body, prepared once per scene.
+class ResidualChecker {
+ public:
+  static core::Result<ResidualChecker> make(const scenes::Scene& scene, const Cast& cast);
+  ResidualChecker(ResidualChecker&&) noexcept;
+  ResidualChecker& operator=(ResidualChecker&&) noexcept;
+  ~ResidualChecker();
+
+  // The first environment body that a part of `chain` (or any chain, when
+  // nullopt) of actor `actor` touches at frame `frame`, or nullopt.
+  std::optional<std::string> collision(const Animation& animation, int actor, int frame,
+                                       std::optional<BodyChain> chain = std::nullopt);
+  // Whether the object at `pose` [world] touches the environment, and whether
+  // every grasp lies in its carrier's reach with the actors where frame `frame` has them.
+  bool object_valid(const Animation& animation, const TimedPath& timed, int frame,
+                    const core::Transform& pose);
+  const BodyModel& body(int actor) const;
+
+ private:
+  struct Impl;
+  explicit ResidualChecker(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Tunes the animation in place. Deterministic for a given rng state.
+TuningReport tune(Animation& animation, const TimedPath& timed, const Cast& cast, ResidualChecker& checker,
+                  core::Rng& rng, const TuningSettings& settings = {});
+
+// Frames [0, n) where any actor's body touches the environment: the
+// independent dense pass of the result (no margin, every part, every frame).
+int count_colliding_frames(const Animation& animation, ResidualChecker& checker);
+
+}  // namespace eugene::pipeline
