@@ -1,0 +1,76 @@
+#pragma once
+// glTF 2.0 export (binary .glb or .gltf + .bin) of an animated scene: every
+// actor as a joint hierarchy with a skinned body and one animation channel
+// per joint, the carried object as an animated node, the environment as
+// static meshes. Written through assimp's glTF2 exporter; checked by the
+// Khronos validator and re-imported by assimp in the tests.
+//
+// Frames: Eugene's world is Z up; glTF is Y up. The file holds converted
+// coordinates, no extra root rotation: a point (x, y, z) [m, Eugene world] is
+// (x, z, -y) in the file (the -90° rotation about X that Blender's glTF
+// exporter also applies), and every node transform T becomes C T C^-1 with C
+// that rotation, so joint-local frames are the converted Eugene frames.
+//
+// Names: the root node is ExportScene::name, the animation
+// "<ExportScene::name>:animation"; each actor is a node named after
+// it holding "<actor>:<joint>" nodes (so two actors with one skeleton do not
+// clash) and the skinned mesh node "<actor>:body"; the object is a node named
+// after it with "<object>:<part>" children; the environment is the node
+// "environment" with one child per body, named after it. All names must be
+// unique. Metadata go to asset.extras as {"generator", "seed", "scene_hash"}.
+//
+// assimp 5.2 writes one glTF skin for all skinned meshes (every actor's joints
+// in one list, each body indexing its own) and puts the skinned mesh nodes
+// under the root, which the validator reports as a warning
+// (NODE_SKINNED_MESH_NON_ROOT): harmless, every node above them is identity.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/geometry.h"
+#include "exporters/body_mesh.h"
+#include "mocap/skeleton.h"
+#include "scenes/shapes.h"
+
+namespace eugene::exporters {
+
+struct ExportActor {
+  std::string name;
+  const mocap::Skeleton* skeleton = nullptr;
+  // Poses of *skeleton [m, world], one per frame at ExportScene::fps (the
+  // clip's fps must equal it: resample first).
+  const mocap::Clip* clip = nullptr;
+  BodyMesh mesh;  // fitted to *skeleton (fit_body_mesh)
+};
+
+struct ExportObject {
+  std::string name;
+  std::vector<scenes::Body> parts;     // poses [m, object frame]
+  std::vector<core::Transform> track;  // object -> world per frame at ExportScene::fps [m, world]
+};
+
+struct ExportScene {
+  std::string name = "eugene";  // names the root node and the animation
+  std::vector<ExportActor> actors;
+  std::optional<ExportObject> object;
+  std::vector<scenes::Body> environment;  // static, poses [m, world]
+  double fps = 30.0;                      // [frames/s] of every animated track
+  std::string generator;                  // e.g. "eugene 0.1.0"
+  std::string scene_hash;
+  std::uint64_t seed = 0;
+};
+
+enum class GltfFormat { kGlb, kGltf };
+
+// Writes `out` (and, for kGltf, the buffer "<stem>.bin" beside it) through a
+// temporary file and a rename, so a failure leaves no file at `out`.
+// kInternal when the description is inconsistent (missing clip, frame sizes,
+// duplicate names, fps mismatch) or assimp fails; kCannotWrite when the
+// file cannot be written. Messages name the output file.
+core::Result<void> write_gltf(const ExportScene& scene, const std::filesystem::path& out, GltfFormat format);
+
+}  // namespace eugene::exporters

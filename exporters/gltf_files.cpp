@@ -1,0 +1,161 @@
+#include "exporters/gltf_files.h"
+
+#include <algorithm>
+#include <cstring>
+#include <set>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/files.h"
+
+namespace eugene::exporters {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+void collect_extensions(const Json& value, std::set<std::string>& found) {
+  if (value.is_object()) {
+    for (const auto& [key, item] : value.items()) {
+      if (key == "extensions" && item.is_object())
+        for (const auto& [name, ignored] : item.items()) found.insert(name);
+      collect_extensions(item, found);
+    }
+  } else if (value.is_array()) {
+    for (const Json& item : value) collect_extensions(item, found);
+  }
+}
+
+// Skin attributes are vertex data, but assimp 5.2 leaves their buffer views
+// without the vertex-buffer target the validator expects.
+void mark_vertex_views(Json& gltf) {
+  constexpr int kArrayBuffer = 34962;
+  for (const Json& mesh : gltf.value("meshes", Json::array()))
+    for (const Json& primitive : mesh.value("primitives", Json::array()))
+      for (const char* attribute : {"JOINTS_0", "WEIGHTS_0"}) {
+        const Json& attributes = primitive.value("attributes", Json::object());
+        if (!attributes.contains(attribute)) continue;
+        const Json& accessor = gltf["accessors"][attributes[attribute].get<std::size_t>()];
+        Json& view = gltf["bufferViews"][accessor.value("bufferView", std::size_t{0})];
+        if (!view.contains("target")) view["target"] = kArrayBuffer;
+      }
+}
+
+// The metadata, and no declared extension that nothing uses: assimp 5.2
+// declares KHR_materials_volume for every material and FB_ngon_encoding
+// (ngons as triangle fans), which means nothing for triangle meshes.
+void finish_json(Json& gltf, const GltfMetadata& metadata) {
+  gltf["asset"]["extras"] = {
+      {"generator", metadata.generator}, {"seed", metadata.seed}, {"scene_hash", metadata.scene_hash}};
+  mark_vertex_views(gltf);
+  if (!gltf.contains("extensionsUsed")) return;
+  std::set<std::string> used;
+  collect_extensions(gltf, used);
+  Json kept = Json::array();
+  for (const Json& name : gltf["extensionsUsed"])
+    if (name.is_string() && used.contains(name.get<std::string>())) kept.push_back(name);
+  if (kept.empty()) {
+    gltf.erase("extensionsUsed");
+  } else {
+    gltf["extensionsUsed"] = kept;
+  }
+}
+
+std::uint32_t read_u32(std::string_view bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + at, 4);  // glTF is little-endian, as every target of Eugene
+  return v;
+}
+
+void append_u32(std::string& bytes, std::uint32_t v) { bytes.append(reinterpret_cast<const char*>(&v), 4); }
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;   // "glTF"
+constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
+constexpr std::uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
+
+// assimp 5.2 writes skin joint indices as floats, converts them to shorts in
+// place and leaves the rest of that space holding uninitialised memory. No
+// buffer view covers it; zeroing it makes the output deterministic.
+void clear_unused(std::string& buffer, const Json& gltf) {
+  std::vector<bool> used(buffer.size(), false);
+  for (const Json& view : gltf.value("bufferViews", Json::array())) {
+    if (view.value("buffer", 0) != 0) continue;
+    const std::size_t begin = view.value("byteOffset", std::size_t{0});
+    const std::size_t end = std::min(buffer.size(), begin + view.value("byteLength", std::size_t{0}));
+    for (std::size_t i = begin; i < end; ++i) used[i] = true;
+  }
+  for (std::size_t i = 0; i < buffer.size(); ++i)
+    if (!used[i]) buffer[i] = '\0';
+}
+
+// assimp 5.2 writes no asset.extras: the JSON chunk is rewritten with them.
+core::Result<std::string> patch_glb(std::string_view glb, const GltfMetadata& metadata,
+                                    const std::string& out) {
+  const auto bad = [&] {
+    return core::fail(core::ErrorCode::kInternal, "assimp wrote a malformed GLB", out);
+  };
+  if (glb.size() < 20 || read_u32(glb, 0) != kGlbMagic || read_u32(glb, 8) != glb.size()) return bad();
+  const std::size_t json_size = read_u32(glb, 12);
+  if (read_u32(glb, 16) != kJsonChunk || 20 + json_size > glb.size()) return bad();
+  Json gltf = Json::parse(glb.substr(20, json_size), nullptr, false);
+  if (gltf.is_discarded()) return bad();
+  std::string bin;
+  if (const std::size_t at = 20 + json_size; at < glb.size()) {
+    if (at + 8 > glb.size() || read_u32(glb, at + 4) != kBinChunk || at + 8 + read_u32(glb, at) != glb.size())
+      return bad();
+    bin = glb.substr(at + 8);
+    clear_unused(bin, gltf);
+  }
+  finish_json(gltf, metadata);
+  std::string json = gltf.dump();
+  json.append((4 - json.size() % 4) % 4, ' ');  // chunks are 4-byte aligned, JSON padded with spaces
+  std::string result;
+  append_u32(result, kGlbMagic);
+  append_u32(result, 2);
+  append_u32(result, static_cast<std::uint32_t>(12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin.size())));
+  append_u32(result, static_cast<std::uint32_t>(json.size()));
+  append_u32(result, kJsonChunk);
+  result += json;
+  if (!bin.empty()) {
+    append_u32(result, static_cast<std::uint32_t>(bin.size()));
+    append_u32(result, kBinChunk);
+    result += bin;
+  }
+  return result;
+}
+
+}  // namespace
+
+core::Result<void> write_gltf_files(std::string_view main, const std::string* buffer, GltfFormat format,
+                                    const GltfMetadata& metadata, const fs::path& out) {
+  const std::string shown = out.string();
+  if (format == GltfFormat::kGlb) {
+    auto glb = patch_glb(main, metadata, shown);
+    if (!glb) return std::unexpected(glb.error());
+    return core::write_file_atomic(out, *glb);
+  }
+  Json gltf = Json::parse(main, nullptr, false);
+  if (gltf.is_discarded() || (buffer != nullptr && gltf["buffers"].size() != 1))
+    return core::fail(core::ErrorCode::kInternal, "assimp wrote an unexpected glTF layout", shown);
+  finish_json(gltf, metadata);
+  fs::path bin;
+  if (buffer != nullptr) {
+    // The blob exporter names the buffer after its own placeholder path.
+    bin = fs::path(out).replace_extension(".bin");
+    gltf["buffers"][0]["uri"] = bin.filename().string();
+    std::string bytes = *buffer;
+    clear_unused(bytes, gltf);
+    if (auto written = core::write_file_atomic(bin, bytes); !written) return written;
+  }
+  auto written = core::write_file_atomic(out, gltf.dump(1));
+  if (!written && !bin.empty()) {
+    std::error_code ignored;
+    fs::remove(bin, ignored);
+  }
+  return written;
+}
+
+}  // namespace eugene::exporters

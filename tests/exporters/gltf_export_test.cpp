@@ -1,0 +1,373 @@
+#include "exporters/gltf_export.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+#include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/files.h"
+#include "mocap/bvh.h"
+#include "mocap/roles.h"
+#include "tests/support/test_paths.h"
+
+namespace eugene::exporters {
+namespace {
+
+namespace fs = std::filesystem;
+using core::Transform;
+using core::Vec3;
+
+// glTF (Y up) -> Eugene (Z up): the inverse of the exporter's (x, y, z) -> (x, z, -y).
+Vec3 to_eugene(const aiVector3D& v) { return {v.x, -v.z, v.y}; }
+
+struct Loaded {
+  mocap::Clip clip;
+  mocap::JointRoles roles;
+  BodyMesh mesh;
+};
+
+// A clip cut to at most `frames` frames with its fitted body.
+Loaded load(const fs::path& bvh, int frames) {
+  Loaded out;
+  auto read = mocap::read_bvh(bvh);
+  EXPECT_TRUE(read.has_value()) << (read ? "" : read.error().what());
+  if (!read) return out;
+  out.clip = std::move(read->clip);
+  if (out.clip.frame_count() > frames) out.clip.frames.resize(frames);
+  auto roles = mocap::find_roles(out.clip.skeleton);
+  EXPECT_TRUE(roles.has_value());
+  if (!roles) return out;
+  out.roles = *roles;
+  auto mesh = fit_body_mesh(out.clip.skeleton, out.roles, choose_bind_pose(out.clip, out.roles));
+  EXPECT_TRUE(mesh.has_value()) << (mesh ? "" : mesh.error().what());
+  if (mesh) out.mesh = std::move(*mesh);
+  return out;
+}
+
+ExportActor actor(const std::string& name, const Loaded& loaded) {
+  return {name, &loaded.clip.skeleton, &loaded.clip, loaded.mesh};
+}
+
+struct Validation {
+  int errors = -1, warnings = -1;
+  std::string output;
+};
+
+// The Khronos validator through tools/validate (installed by scripts/setup.sh).
+Validation validate(const fs::path& file) {
+  const fs::path script = testing::source_dir() / "tools" / "validate" / "validate-gltf.mjs";
+  Validation v;
+  const std::string command = "node '" + script.string() + "' '" + file.string() + "' 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
+  if (!pipe) return v;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) v.output += buffer.data();
+  std::smatch m;
+  if (std::regex_search(v.output, m, std::regex(R"(: errors (\d+), warnings (\d+))"))) {
+    v.errors = std::stoi(m[1]);
+    v.warnings = std::stoi(m[2]);
+  }
+  return v;
+}
+
+void expect_valid(const fs::path& file) {
+  const Validation v = validate(file);
+  ASSERT_GE(v.errors, 0) << "the glTF validator did not run (run scripts/setup.sh to install node and "
+                            "tools/validate):\n"
+                         << v.output;
+  EXPECT_EQ(v.errors, 0) << v.output;
+  std::printf("validator on %s: %d errors, %d warnings\n", file.filename().c_str(), v.errors, v.warnings);
+}
+
+const aiNode* find_node(const aiNode* node, const std::string& name) {
+  if (name == node->mName.C_Str()) return node;
+  for (unsigned i = 0; i < node->mNumChildren; ++i)
+    if (const aiNode* found = find_node(node->mChildren[i], name)) return found;
+  return nullptr;
+}
+
+// Every node's world transform at key `frame` of the scene's animation [glTF frame].
+std::map<std::string, aiMatrix4x4> posed_nodes(const aiScene& scene, unsigned frame) {
+  std::map<std::string, const aiNodeAnim*> channels;
+  for (unsigned c = 0; c < scene.mAnimations[0]->mNumChannels; ++c)
+    channels[scene.mAnimations[0]->mChannels[c]->mNodeName.C_Str()] = scene.mAnimations[0]->mChannels[c];
+  std::map<std::string, aiMatrix4x4> world;
+  const auto walk = [&](const auto& self, const aiNode* node, const aiMatrix4x4& parent) -> void {
+    aiMatrix4x4 local = node->mTransformation;
+    if (const auto it = channels.find(node->mName.C_Str()); it != channels.end()) {
+      const aiNodeAnim* c = it->second;
+      const aiVector3D t = c->mPositionKeys[std::min(frame, c->mNumPositionKeys - 1)].mValue;
+      const aiQuaternion q = c->mRotationKeys[std::min(frame, c->mNumRotationKeys - 1)].mValue;
+      local = aiMatrix4x4(aiVector3D(1, 1, 1), q, t);
+    }
+    world[node->mName.C_Str()] = parent * local;
+    for (unsigned i = 0; i < node->mNumChildren; ++i)
+      self(self, node->mChildren[i], world[node->mName.C_Str()]);
+  };
+  walk(walk, scene.mRootNode, aiMatrix4x4());
+  return world;
+}
+
+// The largest distance [m, Eugene world] between the re-imported actor's
+// skinned vertices and Eugene's own (forward kinematics + linear blend
+// skinning) at one frame; every Eugene vertex must be found in the file.
+double skinning_error(const aiScene& scene, const std::string& name, const Loaded& loaded, int frame) {
+  const std::vector<Vec3> expected =
+      skin_positions(loaded.mesh, mocap::forward_kinematics(loaded.clip.skeleton, loaded.clip.frames[frame]));
+  // Eugene's vertices by rounded rest position, to pair them with the file's.
+  std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
+  const auto cell = [](const Vec3& p) {
+    return std::array<long, 3>{std::lround(p.x() * 1e4), std::lround(p.y() * 1e4), std::lround(p.z() * 1e4)};
+  };
+  for (std::size_t i = 0; i < loaded.mesh.positions.size(); ++i)
+    grid[cell(loaded.mesh.positions[i])].push_back(i);
+  const std::map<std::string, aiMatrix4x4> world = posed_nodes(scene, static_cast<unsigned>(frame));
+  std::set<std::size_t> found;
+  double worst = 0.0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (std::string(mesh->mName.C_Str()) != name + ":body") continue;
+    std::vector<aiVector3D> posed(mesh->mNumVertices, aiVector3D(0, 0, 0));
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+      const aiBone* bone = mesh->mBones[b];
+      const aiMatrix4x4 skin = world.at(bone->mName.C_Str()) * bone->mOffsetMatrix;
+      for (unsigned w = 0; w < bone->mNumWeights; ++w)
+        posed[bone->mWeights[w].mVertexId] +=
+            bone->mWeights[w].mWeight * (skin * mesh->mVertices[bone->mWeights[w].mVertexId]);
+    }
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      // Tubes touch at joints: the normal tells coinciding vertices apart.
+      const Vec3 rest = to_eugene(mesh->mVertices[v]), normal = to_eugene(mesh->mNormals[v]);
+      std::size_t best = SIZE_MAX;
+      double best_distance = 1.0;
+      const auto c = cell(rest);
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy)
+          for (long dz = -1; dz <= 1; ++dz)
+            if (const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz}); it != grid.end())
+              for (std::size_t i : it->second)
+                if (const double d = (loaded.mesh.normals[i] - normal).norm();
+                    (loaded.mesh.positions[i] - rest).norm() < 1e-5 && d < best_distance) {
+                  best = i;
+                  best_distance = d;
+                }
+      if (best == SIZE_MAX) {
+        ADD_FAILURE() << "file vertex " << v << " is none of Eugene's";
+        return 1e9;
+      }
+      found.insert(best);
+      worst = std::max(worst, (to_eugene(posed[v]) - expected[best]).norm());
+    }
+  }
+  EXPECT_EQ(found.size(), loaded.mesh.positions.size()) << "vertices lost in the file";
+  return worst;
+}
+
+const aiScene* import(Assimp::Importer& importer, const fs::path& file) {
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
+  EXPECT_NE(scene, nullptr) << importer.GetErrorString();
+  return scene;
+}
+
+// The round trip of one actor: joints, timing, and skinned vertices.
+void check_round_trip(const Loaded& loaded, const std::string& label) {
+  SCOPED_TRACE(label);
+  ASSERT_FALSE(loaded.mesh.positions.empty());
+  ExportScene scene;
+  scene.fps = loaded.clip.fps;
+  scene.generator = "eugene test";
+  scene.actors.push_back(actor("walker", loaded));
+  const fs::path out = testing::temp_dir("gltf-" + label) / "walker.glb";
+  const auto written = write_gltf(scene, out, GltfFormat::kGlb);
+  ASSERT_TRUE(written.has_value()) << written.error().what();
+  expect_valid(out);
+
+  Assimp::Importer importer;
+  const aiScene* back = import(importer, out);
+  ASSERT_NE(back, nullptr);
+  const mocap::Skeleton& skeleton = loaded.clip.skeleton;
+  for (const mocap::Joint& joint : skeleton.joints) {
+    const aiNode* node = find_node(back->mRootNode, "walker:" + joint.name);
+    ASSERT_NE(node, nullptr) << joint.name;
+    const std::string parent = joint.parent < 0 ? "walker" : "walker:" + skeleton.joints[joint.parent].name;
+    EXPECT_EQ(parent, node->mParent->mName.C_Str());
+  }
+  ASSERT_EQ(back->mNumAnimations, 1u);
+  const aiAnimation* animation = back->mAnimations[0];
+  const int frames = loaded.clip.frame_count();
+  EXPECT_EQ(animation->mNumChannels, static_cast<unsigned>(skeleton.size()));
+  EXPECT_NEAR(animation->mDuration / animation->mTicksPerSecond, (frames - 1) / loaded.clip.fps, 1e-4);
+  for (unsigned c = 0; c < animation->mNumChannels; ++c) {
+    const aiNodeAnim* channel = animation->mChannels[c];
+    ASSERT_EQ(channel->mNumRotationKeys, static_cast<unsigned>(frames)) << channel->mNodeName.C_Str();
+    ASSERT_EQ(channel->mNumPositionKeys, static_cast<unsigned>(frames)) << channel->mNodeName.C_Str();
+    for (int i = 0; i < frames; ++i)
+      ASSERT_NEAR(channel->mRotationKeys[i].mTime / animation->mTicksPerSecond, i / loaded.clip.fps, 1e-4);
+  }
+  for (int frame : {0, frames / 2, frames - 1}) {
+    const double error = skinning_error(*back, "walker", loaded, frame);
+    EXPECT_LT(error, 1e-4) << "frame " << frame;
+    std::printf("%s frame %d: largest skinned vertex error %.3g m\n", label.c_str(), frame, error);
+  }
+}
+
+TEST(GltfExport, MannequinWalkRoundTripsThroughAssimpAndTheValidator) {
+  check_round_trip(load(testing::source_dir() / "assets" / "motion" / "walk_v100_straight.bvh", 60),
+                   "mannequin");
+}
+
+TEST(GltfExport, BandaiNamcoAndCmuClipsRoundTrip) {
+  EUGENE_REQUIRE_SHARED();
+  check_round_trip(load(testing::shared_dir() / "mocap" / "cmu" / "35_07.bvh", 60), "cmu");
+  check_round_trip(
+      load(testing::shared_dir() / "mocap" / "bandai-namco-2" / "dataset-2_walk_active_001.bvh", 60),
+      "bandai");
+}
+
+// The JSON of a written .glb (chunk 0) or .gltf.
+nlohmann::json gltf_json(const fs::path& file) {
+  const auto bytes = core::read_file(file, 64u << 20);
+  EXPECT_TRUE(bytes.has_value());
+  if (!bytes) return {};
+  if (file.extension() == ".gltf") return nlohmann::json::parse(*bytes);
+  std::uint32_t size = 0;
+  std::memcpy(&size, bytes->data() + 12, 4);
+  return nlohmann::json::parse(bytes->substr(20, size));
+}
+
+// Two walkers (one skeleton, so their joint names must not clash), a
+// two-part box carried along a turning track, and a room of every primitive.
+struct Crowd {
+  Loaded walk = load(testing::source_dir() / "assets" / "motion" / "walk_v100_straight.bvh", 300);
+  mocap::Clip shifted = walk.clip;
+  ExportScene scene;
+
+  Crowd() {
+    for (mocap::Pose& pose : shifted.frames) pose.translations[0] += Vec3(0.0, 1.2, 0.0);
+    scene.name = "crowd";
+    scene.fps = walk.clip.fps;
+    scene.generator = "eugene test";
+    scene.scene_hash = "0123abcd";
+    scene.seed = 42;
+    scene.actors.push_back(actor("alice", walk));
+    scene.actors.push_back({"bob", &walk.clip.skeleton, &shifted, walk.mesh});
+    ExportObject object;
+    object.name = "crate";
+    object.parts.push_back(
+        {"lid", scenes::Box{Vec3(0.3, 0.2, 0.02)}, Transform(Eigen::Translation3d(0, 0, 0.2))});
+    object.parts.push_back({"drum", scenes::Cylinder{0.15, 0.35}, Transform::Identity()});
+    for (int i = 0; i < walk.clip.frame_count(); ++i)
+      object.track.push_back(Eigen::Translation3d(0.04 * i, 0.6, 1.0) *
+                             Eigen::AngleAxisd(0.02 * i, Vec3::UnitZ()));
+    scene.object = object;
+    scene.environment.push_back(
+        {"floor", scenes::Box{Vec3(5, 5, 0.05)}, Transform(Eigen::Translation3d(0, 0, -0.05))});
+    scene.environment.push_back(
+        {"pillar", scenes::Cylinder{0.2, 2.5}, Transform(Eigen::Translation3d(3, -1, 1.25))});
+    scene.environment.push_back({"ball", scenes::Sphere{0.3}, Transform(Eigen::Translation3d(-2, 2, 0.3))});
+    scene.environment.push_back(
+        {"bollard", scenes::Capsule{0.1, 0.6}, Transform(Eigen::Translation3d(-2, -2, 0.4))});
+    scenes::TriangleMesh ramp;
+    ramp.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0.4}, {2, 2, 2}};
+    ramp.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}, {4, 4, 4}};  // the last has no area
+    scene.environment.push_back({"ramp", ramp, Transform(Eigen::Translation3d(1, 2, 0))});
+  }
+};
+
+TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
+  const Crowd crowd;
+  ASSERT_FALSE(crowd.walk.mesh.positions.empty());
+  const fs::path dir = testing::temp_dir("gltf-crowd");
+  for (const auto& [format, file] :
+       {std::pair{GltfFormat::kGlb, "crowd.glb"}, {GltfFormat::kGltf, "crowd.gltf"}}) {
+    SCOPED_TRACE(file);
+    const fs::path out = dir / file;
+    const auto written = write_gltf(crowd.scene, out, format);
+    ASSERT_TRUE(written.has_value()) << written.error().what();
+    std::printf("%s: %ju bytes\n", file, static_cast<std::uintmax_t>(fs::file_size(out)));
+    expect_valid(out);
+
+    const nlohmann::json json = gltf_json(out);
+    EXPECT_EQ(json["asset"]["extras"]["generator"], "eugene test");
+    EXPECT_EQ(json["asset"]["extras"]["seed"], 42);
+    EXPECT_EQ(json["asset"]["extras"]["scene_hash"], "0123abcd");
+
+    Assimp::Importer importer;
+    const aiScene* back = import(importer, out);
+    ASSERT_NE(back, nullptr);
+    for (const char* name :
+         {"crowd", "alice", "bob", "alice:pelvis", "bob:pelvis", "alice:body", "bob:body", "crate",
+          "crate:lid", "crate:drum", "environment", "floor", "pillar", "ball", "bollard", "ramp"})
+      EXPECT_NE(find_node(back->mRootNode, name), nullptr) << name;
+    // The crate's world pose at the middle frame, back in Eugene's frame.
+    const int middle = crowd.walk.clip.frame_count() / 2;
+    const aiMatrix4x4 crate = posed_nodes(*back, middle).at("crate");
+    const Transform expected = crowd.scene.object->track[middle];
+    const Vec3 origin = to_eugene(crate * aiVector3D(0, 0, 0));
+    const Vec3 x_axis = to_eugene(crate * aiVector3D(1, 0, 0)) - origin;
+    EXPECT_LT((origin - expected.translation()).norm(), 1e-5);
+    EXPECT_LT((x_axis - expected.linear().col(0)).norm(), 1e-5);
+    // Both walkers skin as Eugene does, the second 1.2 m to the side.
+    Loaded bob = crowd.walk;
+    bob.clip = crowd.shifted;
+    EXPECT_LT(skinning_error(*back, "alice", crowd.walk, middle), 1e-4);
+    EXPECT_LT(skinning_error(*back, "bob", bob, middle), 1e-4);
+  }
+  EXPECT_TRUE(fs::exists(dir / "crowd.bin"));
+}
+
+TEST(GltfExport, AFailedWriteLeavesNoFileAndKeepsAnOldOne) {
+  Crowd crowd;
+  ASSERT_FALSE(crowd.walk.mesh.positions.empty());
+  crowd.scene.actors.resize(1);
+  const fs::path dir = testing::temp_dir("gltf-fail");
+  // A folder that cannot exist: its parent is a file.
+  ASSERT_TRUE(core::write_file_atomic(dir / "plain-file", "x").has_value());
+  const fs::path impossible = dir / "plain-file" / "scene.glb";
+  const auto refused = write_gltf(crowd.scene, impossible, GltfFormat::kGlb);
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error().code, core::ErrorCode::kCannotWrite);
+  EXPECT_NE(refused.error().what().find("scene.glb"), std::string::npos) << refused.error().what();
+  EXPECT_FALSE(fs::exists(impossible));
+
+  // An inconsistent description changes nothing on disk.
+  const fs::path out = dir / "scene.glb";
+  ASSERT_TRUE(write_gltf(crowd.scene, out, GltfFormat::kGlb).has_value());
+  const auto before = core::read_file(out, 64u << 20);
+  crowd.scene.actors.push_back(crowd.scene.actors.front());  // the same name twice
+  const auto clash = write_gltf(crowd.scene, out, GltfFormat::kGlb);
+  ASSERT_FALSE(clash.has_value());
+  EXPECT_EQ(clash.error().code, core::ErrorCode::kInternal);
+  EXPECT_NE(clash.error().message.find("twice"), std::string::npos) << clash.error().message;
+  EXPECT_EQ(core::read_file(out, 64u << 20).value(), before.value());
+  // Nothing but the two files is left in the folder (no temporaries).
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 2);
+}
+
+TEST(GltfExport, TheSameSceneGivesTheSameBytes) {
+  const Crowd crowd;
+  const fs::path dir = testing::temp_dir("gltf-determinism");
+  ASSERT_TRUE(write_gltf(crowd.scene, dir / "a.glb", GltfFormat::kGlb).has_value());
+  ASSERT_TRUE(write_gltf(crowd.scene, dir / "b.glb", GltfFormat::kGlb).has_value());
+  EXPECT_EQ(core::read_file(dir / "a.glb", 64u << 20).value(),
+            core::read_file(dir / "b.glb", 64u << 20).value());
+}
+
+}  // namespace
+}  // namespace eugene::exporters
