@@ -27,6 +27,7 @@ std::optional<LocalPath> LocalPath::steer(const Configuration& from, const Confi
                                           const PathSettings& settings, double object_radius) {
   LocalPath path;
   path.from_ = from, path.to_ = to, path.object_radius_ = object_radius;
+  path.anchor_ = settings.object_anchor < static_cast<int>(from.actors.size()) ? settings.object_anchor : -1;
   const BezierSettings bezier{settings.kappa_max, settings.bending_weight};
   const double min_cos = std::cos(settings.max_end_angle);
   for (std::size_t a = 0; a < from.actors.size(); ++a) {
@@ -63,8 +64,25 @@ Configuration LocalPath::at(double s) const {
     const CurvePoint p = curve.at_length(s * curve.length());
     q.actors.push_back(Pose2{p.position.x(), p.position.y(), p.heading});
   }
-  q.object_position = (1 - s) * from_.object_position + s * to_.object_position;
-  q.object_rotation = from_.object_rotation.slerp(s, to_.object_rotation).normalized();
+  if (anchor_ < 0) {
+    q.object_position = (1 - s) * from_.object_position + s * to_.object_position;
+    q.object_rotation = from_.object_rotation.slerp(s, to_.object_rotation).normalized();
+    return q;
+  }
+  // Object → anchor floor frame at both ends, interpolated, carried along.
+  const auto floor_frame = [](const Pose2& p) {
+    core::Transform t = core::Transform::Identity();
+    t.linear() = Eigen::AngleAxisd(p.theta, core::Vec3::UnitZ()).toRotationMatrix();
+    t.translation() = core::Vec3(p.x, p.y, 0.0);
+    return t;
+  };
+  const core::Transform a = floor_frame(from_.actors[anchor_]), b = floor_frame(to_.actors[anchor_]);
+  const core::Transform here = floor_frame(q.actors[anchor_]);
+  const core::Vec3 pa = a.inverse() * from_.object_position, pb = b.inverse() * to_.object_position;
+  const core::Quat ra = core::Quat(a.linear()).conjugate() * from_.object_rotation;
+  const core::Quat rb = core::Quat(b.linear()).conjugate() * to_.object_rotation;
+  q.object_position = here * ((1 - s) * pa + s * pb);
+  q.object_rotation = (core::Quat(here.linear()) * ra.slerp(s, rb)).normalized();
   return q;
 }
 

@@ -1,5 +1,7 @@
 #include "pipeline/manipulation.h"
 
+#include <algorithm>
+
 namespace eugene::pipeline {
 
 core::Mat3 grasp_to_hand(const retarget::SkeletonArm& arm) {
@@ -25,6 +27,8 @@ core::Transform hand_target(const retarget::SkeletonArm& arm, const mocap::Skele
 }
 
 namespace {
+
+constexpr double kSwivelReturn = 0.02;  // [rad per frame]
 
 retarget::ArmIkSolution solve(const retarget::ArmChain& chain, const core::Transform& target, double swivel,
                               bool exact) {
@@ -75,7 +79,12 @@ GraspResult follow_grasp(const retarget::SkeletonArm& arm, const mocap::Skeleton
   const core::Transform target = hand_target(arm, skeleton, pose, palm_world);
   const core::Vec3 wrist = target * (-arm.chain.hand);
   const core::Vec3 elbow = retarget::chain_frame(arm, skeleton, pose).inverse() * previous_elbow;
-  return solve_grasp(arm, skeleton, palm_world, retarget::swivel_of(arm.chain, elbow, wrist), pose);
+  // Continuity first, then a slow return toward elbow-down (swivel 0), the
+  // tucked elbow people carry with, so a swivel that tuning or a turn pushed
+  // outward does not stay there.
+  const double previous = retarget::swivel_of(arm.chain, elbow, wrist);
+  const double toward_down = std::clamp(-previous, -kSwivelReturn, kSwivelReturn);
+  return solve_grasp(arm, skeleton, palm_world, previous + toward_down, pose);
 }
 
 }  // namespace eugene::pipeline

@@ -147,6 +147,7 @@ std::uint64_t roadmap_key(const ReducedModel& model, const LearnSettings& settin
   w.f64(settings.sampler.heading_spread), w.u32(static_cast<std::uint32_t>(settings.sampler.attempts));
   const PathSettings& p = settings.path;
   for (double v : {p.kappa_max, p.bending_weight, p.resolution, p.object_weight, p.max_edge_length}) w.f64(v);
+  w.u32(static_cast<std::uint32_t>(p.object_anchor + 1));
   return fnv1a(w.bytes());
 }
 

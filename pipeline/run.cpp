@@ -38,7 +38,7 @@ core::Result<RunResult> run(const scenes::Scene& scene, const Cast& cast,
     if (!result.plan.found) {
       result.failed_stage = "plan";
       result.reason = result.plan.reason;
-      result.notes.push_back("try " + std::to_string(attempt) + ": no path: " + result.plan.reason);
+      result.notes.push_back("try " + std::to_string(attempt) + ": " + result.plan.reason);
       return result;
     }
     auto begin = Clock::now();
