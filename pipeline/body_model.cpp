@@ -96,7 +96,12 @@ core::Result<BodyModel> BodyModel::fit(const mocap::Skeleton& skeleton, const mo
         r = hip ? Role{BodyChain::kLegs, 0.075} : Role{BodyChain::kSpineHead, 0.11};
       add(joint.parent, joint.offset, r);
     }
-    if (joint.end_site) add(j, *joint.end_site, role[j]);
+    // An End Site is the surface (head top, finger tip): the capsule's cap
+    // ends there rather than a radius beyond it.
+    if (joint.end_site && joint.end_site->norm() > 0.0) {
+      const double length = joint.end_site->norm(), radius = role[j].radius * scale;
+      add(j, *joint.end_site * (std::max(length - radius, 0.01) / length), role[j]);
+    }
   }
   if (model.parts_.empty())
     return core::fail(core::ErrorCode::kBadInput, "body model: no bone longer than 1 cm");

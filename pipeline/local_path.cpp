@@ -27,7 +27,8 @@ std::optional<LocalPath> LocalPath::steer(const Configuration& from, const Confi
                                           const PathSettings& settings, double object_radius) {
   LocalPath path;
   path.from_ = from, path.to_ = to, path.object_radius_ = object_radius;
-  path.anchor_ = settings.object_anchor < static_cast<int>(from.actors.size()) ? settings.object_anchor : -1;
+  for (int c : settings.object_carriers)
+    if (c >= 0 && c < static_cast<int>(from.actors.size())) path.carriers_.push_back(c);
   const BezierSettings bezier{settings.kappa_max, settings.bending_weight};
   const double min_cos = std::cos(settings.max_end_angle);
   for (std::size_t a = 0; a < from.actors.size(); ++a) {
@@ -64,20 +65,26 @@ Configuration LocalPath::at(double s) const {
     const CurvePoint p = curve.at_length(s * curve.length());
     q.actors.push_back(Pose2{p.position.x(), p.position.y(), p.heading});
   }
-  if (anchor_ < 0) {
+  if (carriers_.empty()) {
     q.object_position = (1 - s) * from_.object_position + s * to_.object_position;
     q.object_rotation = from_.object_rotation.slerp(s, to_.object_rotation).normalized();
     return q;
   }
-  // Object → anchor floor frame at both ends, interpolated, carried along.
-  const auto floor_frame = [](const Pose2& p) {
+  // Object → carriers' floor frame at both ends, interpolated, carried along.
+  const auto carriers_frame = [&](const Configuration& c) {
+    core::Vec2 centre = core::Vec2::Zero(), heading = core::Vec2::Zero();
+    for (int a : carriers_) {
+      centre += core::Vec2(c.actors[a].x, c.actors[a].y);
+      heading += core::Vec2(std::cos(c.actors[a].theta), std::sin(c.actors[a].theta));
+    }
+    centre /= static_cast<double>(carriers_.size());
     core::Transform t = core::Transform::Identity();
-    t.linear() = Eigen::AngleAxisd(p.theta, core::Vec3::UnitZ()).toRotationMatrix();
-    t.translation() = core::Vec3(p.x, p.y, 0.0);
+    t.linear() =
+        Eigen::AngleAxisd(std::atan2(heading.y(), heading.x()), core::Vec3::UnitZ()).toRotationMatrix();
+    t.translation() = core::Vec3(centre.x(), centre.y(), 0.0);
     return t;
   };
-  const core::Transform a = floor_frame(from_.actors[anchor_]), b = floor_frame(to_.actors[anchor_]);
-  const core::Transform here = floor_frame(q.actors[anchor_]);
+  const core::Transform a = carriers_frame(from_), b = carriers_frame(to_), here = carriers_frame(q);
   const core::Vec3 pa = a.inverse() * from_.object_position, pb = b.inverse() * to_.object_position;
   const core::Quat ra = core::Quat(a.linear()).conjugate() * from_.object_rotation;
   const core::Quat rb = core::Quat(b.linear()).conjugate() * to_.object_rotation;

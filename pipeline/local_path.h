@@ -6,12 +6,12 @@
 // s ∈ [0, 1] (actors at the same fraction of their curve's length). A local
 // path from a to b is a different motion from b to a, so edges are directed.
 //
-// The object's straight line is taken in the frame of an anchor actor (its
-// first carrier) when there is one: its pose relative to the anchor's floor
-// frame is interpolated and carried along the anchor's curve. A world-frame
+// The object's straight line is taken in its carriers' floor frame when it
+// has carriers (their mean position and mean heading): its pose relative to
+// that frame is interpolated and carried along as they walk. A world-frame
 // line would cut the corner of every turn while the carriers walk its arc,
-// leaving their reach on any turn longer than a step; relative to the anchor
-// the object stays where its hands are.
+// leaving their reach on any turn longer than a step; relative to them the
+// object stays where their hands are.
 
 #include <optional>
 #include <string>
@@ -32,9 +32,9 @@ struct PathSettings {
   // chord to the other end: walking humans do not loop around to reach a
   // point behind them, and the test is far cheaper than the Bézier search.
   double max_end_angle = 1.4;
-  // Actor whose floor frame the object's straight line is taken in; -1 for
-  // the world frame (no carrier).
-  int object_anchor = -1;
+  // Actors whose mean floor frame the object's straight line is taken in;
+  // empty for the world frame (no carrier).
+  std::vector<int> object_carriers;
   std::string validate() const;  // empty when usable
 };
 
@@ -61,7 +61,7 @@ class LocalPath {
  private:
   Configuration from_, to_;
   std::vector<BezierCurve> curves_;
-  int anchor_ = -1;
+  std::vector<int> carriers_;
   double object_radius_ = 0.0;
   double cost_ = 0.0, extent_ = 0.0;
 };

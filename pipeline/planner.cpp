@@ -181,7 +181,7 @@ core::Result<Planner> Planner::make(const scenes::Scene& scene, std::vector<Reac
   }
   auto model = ReducedModel::make(scene, std::move(reach), s.model);
   if (!model) return std::unexpected(model.error());
-  learn.path.object_anchor = model->carriers().empty() ? -1 : model->carriers().front();
+  learn.path.object_carriers = model->carriers();
   auto impl = std::make_unique<Impl>(Impl{std::move(*model), s, learn, {}, 0, -1, -1});
   impl->key = roadmap_key(impl->model, impl->learn);
   return Planner(std::move(impl));

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/files.h"
+#include "core/hash.h"
 
 namespace eugene::pipeline {
 namespace {
@@ -12,13 +13,7 @@ namespace {
 constexpr char kMagic[8] = {'E', 'U', 'G', 'R', 'M', 'A', 'P', '\0'};
 constexpr std::size_t kMaxFileBytes = std::size_t{512} << 20;
 
-std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL) {
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+using core::fnv1a;
 
 class Writer {
  public:
@@ -147,7 +142,8 @@ std::uint64_t roadmap_key(const ReducedModel& model, const LearnSettings& settin
   w.f64(settings.sampler.heading_spread), w.u32(static_cast<std::uint32_t>(settings.sampler.attempts));
   const PathSettings& p = settings.path;
   for (double v : {p.kappa_max, p.bending_weight, p.resolution, p.object_weight, p.max_edge_length}) w.f64(v);
-  w.u32(static_cast<std::uint32_t>(p.object_anchor + 1));
+  w.u32(static_cast<std::uint32_t>(p.object_carriers.size()));
+  for (int c : p.object_carriers) w.u32(static_cast<std::uint32_t>(c));
   return fnv1a(w.bytes());
 }
 

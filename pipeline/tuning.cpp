@@ -190,14 +190,27 @@ class Tuner {
     std::copy(s.object.begin(), s.object.end(), animation_.object.begin() + s.first);
   }
 
+  // Per frame and actor, a bit per chain (BodyChain order) that touches the
+  // environment: what a change must not make worse for the other actors.
+  using Hits = std::vector<std::vector<unsigned>>;
+  Hits hits(int first, int last) {
+    Hits h(last - first + 1, std::vector<unsigned>(animation_.actors.size(), 0));
+    for (int f = first; f <= last; ++f)
+      for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a)
+        for (BodyChain chain : {BodyChain::kSpineHead, BodyChain::kLeftArm, BodyChain::kRightArm})
+          if (checker_.collision(animation_, a, f, chain)) h[f - first][a] |= 1u << static_cast<int>(chain);
+    return h;
+  }
+
   // Whether frames [first, last] are clear for what tuning may change: every
-  // chain of every actor but the legs, hands on their grasps.
-  bool clear(int first, int last) {
+  // chain but the legs of the tuned actor, no new contact of another actor
+  // (its own blocks are solved in their turn), every hand on its grasp.
+  bool clear(int first, int last, const Hits& before) {
+    const Hits after = hits(first, last);
     for (int f = first; f <= last; ++f) {
       for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a) {
-        for (BodyChain chain : {BodyChain::kSpineHead, BodyChain::kLeftArm, BodyChain::kRightArm}) {
-          if (checker_.collision(animation_, a, f, chain)) return false;
-        }
+        const unsigned allowed = a == actor_ ? 0u : before[f - first][a];
+        if (after[f - first][a] & ~allowed) return false;
         for (const HandTrack& hand : animation_.actors[a].hands)
           if (hand.holds && hand.error[f] > kGraspTolerance) return false;
       }
@@ -212,9 +225,10 @@ class Tuner {
   // Whether the change clears the block at full weight; nothing is kept.
   bool clears(const Block& block, const Change& change) {
     const Saved saved = save(block.first, block.last);
+    const Hits before = hits(block.first, block.last);
     bool ok = true;
     for (int f = block.first; f <= block.last; ++f) ok = change(f, 1.0) && ok;
-    ok = ok && clear(block.first, block.last);
+    ok = ok && clear(block.first, block.last, before);
     restore(saved);
     return ok;
   }
@@ -224,9 +238,10 @@ class Tuner {
   bool apply(const Block& block, const Change& change) {
     const int first = lo(block), last = hi(block);
     const Saved saved = save(first, last);
+    const Hits before = hits(first, last);
     bool ok = true;
     for (int f = first; f <= last; ++f) ok = change(f, profile(f, block, blend_)) && ok;
-    if (ok && clear(first, last)) return true;
+    if (ok && clear(first, last, before)) return true;
     restore(saved);
     return false;
   }
@@ -248,6 +263,7 @@ class Tuner {
   }
 
   TuningAction solve(int actor, BodyChain chain, const Block& block, TuningReport& report) {
+    actor_ = actor;
     TuningAction action{actor, chain, block.first, block.last, block.obstacle, "unsolved", 0.0};
     // An earlier block's change may have cleared this one already.
     bool still = false;
@@ -257,19 +273,30 @@ class Tuner {
       action.method = "cleared by an earlier change";
       return action;
     }
-    if (chain == BodyChain::kSpineHead) {
-      if (auto bend = bend_spine(actor, block)) action.method = "spine-head bend", action.amount = *bend;
-    } else if (chain != BodyChain::kLegs) {
-      const HandTrack& hand = animation_.actors[actor].hands[hand_slot(chain)];
-      if (hand.holds) {
-        if (auto turn = swivel(actor, chain, block)) {
-          action.method = "swivel", action.amount = *turn;
-        } else if (auto shift = move_object(block)) {
-          action.method = "object re-sampling", action.amount = *shift;
+    // A change that clears the block may hit something while it blends in
+    // (a head bending forward meets the bar early): the block then grows
+    // so that the change is complete sooner and released later.
+    const int grow_step = std::max(1, blend_ / 3);
+    for (int grow = 0; grow <= 3 * blend_ && action.method == "unsolved"; grow += grow_step) {
+      const Block b{std::max(0, block.first - grow), std::min(frames() - 1, block.last + grow),
+                    block.obstacle};
+      if (chain == BodyChain::kSpineHead) {
+        if (auto bend = bend_spine(actor, b)) action.method = "spine-head bend", action.amount = *bend;
+      } else if (chain != BodyChain::kLegs) {
+        const HandTrack& hand = animation_.actors[actor].hands[hand_slot(chain)];
+        if (hand.holds) {
+          if (auto turn = swivel(actor, chain, b)) {
+            action.method = "swivel", action.amount = *turn;
+          } else if (auto shift = move_object(b)) {
+            action.method = "object re-sampling", action.amount = *shift;
+          }
+        } else if (auto warp = warp_free_arm(actor, chain, b)) {
+          action.method = "random + warp", action.amount = *warp;
         }
-      } else if (auto warp = warp_free_arm(actor, chain, block)) {
-        action.method = "random + warp", action.amount = *warp;
+      } else {
+        break;
       }
+      if (action.method != "unsolved") action.first = b.first, action.last = b.last;
     }
     if (action.method == "unsolved") {
       std::set<int> pieces(report.unsolved_pieces.begin(), report.unsolved_pieces.end());
@@ -424,6 +451,7 @@ class Tuner {
   core::Rng& rng_;
   const TuningSettings& settings_;
   int blend_;
+  int actor_ = 0;  // whose block is being solved
 };
 
 }  // namespace

@@ -32,7 +32,7 @@ struct TuningSettings {
   int merge_gap = 3;                                   // [frames] blocks closer than this are one
   double swivel_step = core::deg_to_rad(5.0);          // [rad] swivel search step
   double max_swivel_change = core::deg_to_rad(150.0);  // [rad]
-  double max_bend = core::deg_to_rad(45.0);            // [rad] spine + neck + head together
+  double max_bend = core::deg_to_rad(60.0);            // [rad] spine + neck + head together
   int random_arm_tries = 64;                           // free-arm configurations drawn per block
   int object_tries = 200;                              // object poses drawn per block
   double object_shift = 0.12;                          // [m] largest object displacement tried
