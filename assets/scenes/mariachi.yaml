@@ -30,13 +30,14 @@ environment:
   - {name: piano_leg_se, cylinder: {radius: 0.06, height: 0.68}, pose: {position: [0.95, -0.35, 0.34]}}
   - {name: piano_leg_n, cylinder: {radius: 0.06, height: 0.68}, pose: {position: [0.55, 0.95, 0.34]}}
   - {name: piano_bench, box: {size: [0.8, 0.38, 0.5]}, pose: {position: [0.3, -0.9, 0.25]}}
-  # Desk against the south wall with a reading lamp leaning over the walkway.
+  # Desk against the south wall with a long-armed reading lamp leaning over
+  # the walkway where the waiter stops.
   - {name: desk_top, box: {size: [1.4, 0.7, 0.04]}, pose: {position: [1.9, -1.9, 0.74]}}
   - {name: desk_drawers, box: {size: [0.45, 0.65, 0.72]}, pose: {position: [2.35, -1.9, 0.36]}}
   - {name: desk_leg_w, box: {size: [0.05, 0.65, 0.72]}, pose: {position: [1.23, -1.9, 0.36]}}
   - {name: lamp_base, cylinder: {radius: 0.09, height: 0.03}, pose: {position: [1.45, -2.0, 0.775]}}
-  - {name: lamp_arm, capsule: {radius: 0.012, length: 0.55}, pose: {position: [1.45, -1.85, 1.03], rpy: [-35, 0, 0]}}
-  - {name: lamp_shade, sphere: {radius: 0.11}, pose: {position: [1.45, -1.62, 1.27]}}
+  - {name: lamp_arm, capsule: {radius: 0.012, length: 1.418}, pose: {position: [1.625, -1.275, 0.955], rpy: [-71.6, 46.7, 0]}}
+  - {name: lamp_shade, sphere: {radius: 0.11}, pose: {position: [1.80, -0.55, 1.12]}}
   - {name: desk_chair, box: {size: [0.5, 0.5, 0.48]}, pose: {position: [2.0, -1.3, 0.24]}}
   # Sofa and coffee table in the west half, for the guests.
   - {name: sofa_seat, box: {size: [0.9, 2.0, 0.45]}, pose: {position: [-2.7, -0.9, 0.225]}}

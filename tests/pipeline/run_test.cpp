@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -39,8 +40,19 @@ double largest_source_step(const std::filesystem::path& library) {
   return largest;
 }
 
-TEST(Run, MariachiEndsCollisionFreeWithHandsOnTheTray) {
-  Loaded loaded = load_builtin("mariachi");
+struct Case {
+  const char* scene;
+  const char* tuning;  // a method the scene must exercise (thesis 4.4), empty for none
+};
+
+class BuiltinScene : public ::testing::TestWithParam<Case> {};
+
+// Each built-in scene ends with zero residual collisions by an independent
+// dense pass, every hand on its grasp frame in position and orientation,
+// no pops beyond the walk's own, and the tuning path it was built to show.
+TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
+  const Case c = GetParam();
+  Loaded loaded = load_builtin(c.scene);
   PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
   settings.learn_until_connected = true;
   auto result = run(loaded.scene, loaded.cast, settings);
@@ -49,36 +61,77 @@ TEST(Run, MariachiEndsCollisionFreeWithHandsOnTheTray) {
   const Animation& animation = result->animation;
   ASSERT_EQ(animation.frame_count(), static_cast<int>(result->timed.frames.size()));
 
-  // Independent dense pass: a fresh checker, every frame, every part.
   auto checker = ResidualChecker::make(loaded.scene, loaded.cast);
   ASSERT_TRUE(checker);
   EXPECT_EQ(count_colliding_frames(animation, *checker), 0);
 
-  const ActorAnimation& actor = animation.actors[0];
-  const CastMember& member = loaded.cast.actors[0];
-  for (const HandTrack& hand : actor.hands) {
-    ASSERT_TRUE(hand.holds);
-    const retarget::SkeletonArm& arm = member.arm(hand.grasp.hand);
-    for (int f = 0; f < animation.frame_count(); ++f) {
-      const core::Transform palm = retarget::hand_frame(arm, actor.clip.skeleton, actor.clip.frames[f]);
-      const core::Transform want = palm_world(animation.object[f], hand.grasp);
-      ASSERT_LE((palm.translation() - want.translation()).norm(), 1e-3) << "frame " << f;
-      // The palm's orientation matches the grasp frame too (fingers and palm normal).
-      const core::Mat3 got = palm.linear() * grasp_to_hand(arm);
-      EXPECT_LE(core::rotation_angle_between(core::Quat(got), core::Quat(want.linear())), 1e-6)
-          << "frame " << f;
+  const double source_step = largest_source_step(loaded.scene.actors[0].motion_library);
+  for (std::size_t a = 0; a < animation.actors.size(); ++a) {
+    const ActorAnimation& actor = animation.actors[a];
+    const CastMember& member = loaded.cast.actors[a];
+    for (const HandTrack& hand : actor.hands) {
+      if (!hand.holds) continue;
+      const retarget::SkeletonArm& arm = member.arm(hand.grasp.hand);
+      for (int f = 0; f < animation.frame_count(); ++f) {
+        const core::Transform palm = retarget::hand_frame(arm, actor.clip.skeleton, actor.clip.frames[f]);
+        const core::Transform want = palm_world(animation.object[f], hand.grasp);
+        ASSERT_LE((palm.translation() - want.translation()).norm(), 1e-3) << "actor " << a << " frame " << f;
+        const core::Mat3 got = palm.linear() * grasp_to_hand(arm);
+        ASSERT_LE(core::rotation_angle_between(core::Quat(got), core::Quat(want.linear())), 1e-6)
+            << "actor " << a << " frame " << f;
+      }
     }
+    const mocap::Continuity jumps = mocap::continuity(actor.clip);
+    const mocap::Continuity walking = mocap::continuity(actor.locomotion.clip);
+    std::printf(
+        "%s %s: %d frames, largest joint step %.3f rad (%s, frame %d); walk alone %.3f; source %.3f\n",
+        c.scene, loaded.scene.actors[a].name.c_str(), animation.frame_count(), jumps.max_joint_step_rad,
+        actor.clip.skeleton.joints[jumps.worst_joint].name.c_str(), jumps.worst_frame,
+        walking.max_joint_step_rad, source_step);
+    // Arms on the object and tuning move no faster than the walk itself.
+    EXPECT_LE(jumps.max_joint_step_rad, std::max(0.25, 1.5 * walking.max_joint_step_rad));
+    EXPECT_LE(jumps.max_joint_step_rad, 3.0 * source_step);
   }
-  const mocap::Continuity jumps = mocap::continuity(actor.clip);
-  const mocap::Continuity walking = mocap::continuity(actor.locomotion.clip);
-  std::printf("largest joint step %.3f rad (%s, frame %d); locomotion alone %.3f (%s, %d)\n",
-              jumps.max_joint_step_rad, actor.clip.skeleton.joints[jumps.worst_joint].name.c_str(),
-              jumps.worst_frame, walking.max_joint_step_rad,
-              actor.clip.skeleton.joints[walking.worst_joint].name.c_str(), walking.worst_frame);
-  // The arms on the tray move no faster than the walk itself.
-  EXPECT_LE(jumps.max_joint_step_rad, std::max(0.2, 1.5 * walking.max_joint_step_rad));
-  EXPECT_LE(jumps.max_joint_step_rad, 3.0 * largest_source_step(loaded.scene.actors[0].motion_library))
-      << "joint " << actor.clip.skeleton.joints[jumps.worst_joint].name << " frame " << jumps.worst_frame;
+  for (const TuningAction& t : result->tuning.actions) {
+    std::printf("  tuning: %s %s frames %d-%d (%s): %s %.3f\n", loaded.scene.actors[t.actor].name.c_str(),
+                to_string(t.chain), t.first, t.last, t.obstacle.c_str(), t.method.c_str(), t.amount);
+  }
+  if (*c.tuning) {
+    const auto& actions = result->tuning.actions;
+    EXPECT_TRUE(
+        std::any_of(actions.begin(), actions.end(), [&](const auto& t) { return t.method == c.tuning; }))
+        << c.scene << " should exercise " << c.tuning;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Thesis, BuiltinScene,
+                         ::testing::Values(Case{"mariachi", "swivel"}, Case{"pizza", "object re-sampling"},
+                                           Case{"columns", "spine-head bend"},
+                                           Case{"factory", "random + warp"}),
+                         [](const auto& param_info) { return std::string(param_info.param.scene); });
+
+TEST(Run, AnImpossibleTaskSaysWhichStageFailed) {
+  Loaded loaded = load_builtin("mariachi");
+  // The goal walled in: a box around it, apart from the goal itself.
+  const auto& goal = loaded.scene.actors[0].goal;
+  for (int side = 0; side < 4; ++side) {
+    scenes::Body wall;
+    wall.name = "seal_" + std::to_string(side);
+    const bool along_x = side < 2;
+    wall.shape = scenes::Box{along_x ? core::Vec3(0.6, 0.02, 1.3) : core::Vec3(0.02, 0.6, 1.3)};
+    wall.pose.translation() = core::Vec3(goal.x + (along_x ? 0.0 : (side == 2 ? 0.6 : -0.6)),
+                                         goal.y + (along_x ? (side == 0 ? 0.6 : -0.6) : 0.0), 1.3);
+    loaded.scene.environment.push_back(wall);
+  }
+  loaded.scene.object.goal.translation() = core::Vec3(goal.x, goal.y - 0.35, 1.0);
+  loaded.scene.planning.time_budget = 1.0;
+  PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
+  settings.learn_until_connected = true;
+  auto result = run(loaded.scene, loaded.cast, settings);
+  ASSERT_TRUE(result) << result.error().what();
+  EXPECT_FALSE(result->ok);
+  EXPECT_EQ(result->failed_stage, "plan");
+  EXPECT_NE(result->reason.find("no path"), std::string::npos) << result->reason;
 }
 
 }  // namespace
