@@ -13,6 +13,8 @@
 #include "app/commands.h"
 #include "app/scene_job.h"
 #include "core/files.h"
+#include "exporters/body_mesh.h"
+#include "exporters/gltf_export.h"
 #include "exporters/top_view.h"
 #include "mocap/bvh.h"
 #include "mocap/quality.h"
@@ -88,6 +90,7 @@ nlohmann::ordered_json report_json(const SceneJob& job, const pipeline::RunResul
           {"reason", run.reason},
           {"scene", job.scene.name},
           {"seed", job.scene.seed},
+          {"scene_hash", job.scene_hash},
           {"eugene_version", EUGENE_VERSION},
           {"frames", run.ok ? run.timed.frames.size() : 0},
           {"fps", job.scene.fps},
@@ -114,7 +117,30 @@ nlohmann::ordered_json report_json(const SceneJob& job, const pipeline::RunResul
           {"actors", actors}};
 }
 
+// Every actor skinned with a body fitted to its skeleton, the object, the
+// environment: what a studio opens.
+core::Result<void> write_scene_glb(const fs::path& file, const SceneJob& job,
+                                   const pipeline::RunResult& run) {
+  exporters::ExportScene scene;
+  scene.name = job.scene.name;
+  scene.fps = job.scene.fps;
+  scene.generator = std::string("eugene ") + EUGENE_VERSION;
+  scene.scene_hash = job.scene_hash;
+  scene.seed = job.scene.seed;
+  scene.environment = job.scene.environment;
+  for (std::size_t a = 0; a < run.animation.actors.size(); ++a) {
+    const mocap::Clip& clip = run.animation.actors[a].clip;
+    const mocap::JointRoles& roles = job.cast.actors[a].library->roles();
+    auto mesh = exporters::fit_body_mesh(clip.skeleton, roles, exporters::choose_bind_pose(clip, roles));
+    if (!mesh) return std::unexpected(mesh.error());
+    scene.actors.push_back({job.scene.actors[a].name, &clip.skeleton, &clip, std::move(*mesh)});
+  }
+  scene.object = exporters::ExportObject{job.scene.object.name, job.scene.object.parts, run.animation.object};
+  return exporters::write_gltf(scene, file, exporters::GltfFormat::kGlb);
+}
+
 core::Result<void> write_outputs(const fs::path& dir, const SceneJob& job, const pipeline::RunResult& run) {
+  if (auto written = write_scene_glb(dir / "scene.glb", job, run); !written) return written;
   for (std::size_t a = 0; a < run.animation.actors.size(); ++a) {
     if (auto saved = mocap::save_bvh(dir / (job.scene.actors[a].name + ".bvh"), run.animation.actors[a].clip);
         !saved)

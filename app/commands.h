@@ -16,5 +16,7 @@ core::Result<int> run_mocap_space(const Argv& argv);
 core::Result<int> run_locomotion(const Argv& argv);
 core::Result<int> run_plan(const Argv& argv);
 core::Result<int> run_animate(const Argv& argv);
+core::Result<int> run_render(const Argv& argv);
+core::Result<int> run_compare(const Argv& argv);
 
 }  // namespace eugene::app

@@ -52,6 +52,22 @@ Commands:
         stage failed and why, and the exit status is 1. Progress goes to
         stderr: --quiet for none, --json-progress for one JSON object a line.
 
+  render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME --scene SCENE
+         | --eye x,y,z --target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]
+        Frames of an exported scene (INPUT: a .glb/.gltf, or an animate DIR
+        holding scene.glb) drawn offscreen with OpenGL over EGL (Mesa llvmpipe
+        without a GPU) as DIR/frame_0000.png ...; LIST is frames and ranges,
+        e.g. 0,10,20-30. The camera is a scene file's named camera, the given
+        eye and target [m, world, Z up], or (default, --camera auto) framed
+        around everything drawn. --video also writes an MP4 (mp4v) through
+        OpenCV. The same input gives byte-identical PNGs.
+
+  compare A.png B.png [--diff DIFF.png]
+        Golden-frame figures: the share of pixels differing by more than
+        4/255 in any channel, the largest difference, SSIM of luma. Fails
+        (exit 1) when over 1 % of pixels differ, any pixel by over 26/255, or
+        SSIM < 0.99; exit 65 when a picture is unreadable or sizes differ.
+
   --help       this text
   --version    the version
 
@@ -71,6 +87,8 @@ const Command kCommands[] = {
     {{"locomotion"}, eugene::app::run_locomotion},
     {{"plan"}, eugene::app::run_plan},
     {{"animate"}, eugene::app::run_animate},
+    {{"render"}, eugene::app::run_render},
+    {{"compare"}, eugene::app::run_compare},
 };
 
 }  // namespace

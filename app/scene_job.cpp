@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/files.h"
+#include "core/hash.h"
 #include "scenes/scene_loader.h"
 
 namespace eugene::app {
@@ -56,7 +58,12 @@ core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& 
                               std::to_string(scene->actors.size()) + " actor(s)");
   auto cast = pipeline::load_cast(*scene);
   if (!cast) return std::unexpected(cast.error());
-  SceneJob job{std::move(*scene), std::move(*cast), {}};
+  SceneJob job{std::move(*scene), {}, std::move(*cast), {}};
+  if (auto text = core::read_file(file, std::size_t{64} << 20)) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(core::fnv1a(*text)));
+    job.scene_hash = hex;
+  }
   job.planner = pipeline::planner_settings(job.scene, job.cast);
   if (auto roadmap = args.value("--roadmap")) job.planner.roadmap_file = *roadmap;
   // One query needs the roadmap only until it joins start and goal; a roadmap

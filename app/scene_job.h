@@ -32,6 +32,7 @@ class Progress {
 
 struct SceneJob {
   scenes::Scene scene;
+  std::string scene_hash;  // FNV-1a of the scene file's bytes, hex
   pipeline::Cast cast;
   pipeline::PlannerSettings planner;
 };

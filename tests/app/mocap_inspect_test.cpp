@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_eugene.h"
 #include "tests/support/test_paths.h"
 
 namespace eugene {
@@ -18,33 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Runs `eugene ARGS` with stdout and stderr captured in files.
-Outcome eugene(const std::string& args, const std::string& name) {
-  const fs::path dir = testing::temp_dir("mocap_inspect_" + name);
-  const fs::path out = dir / "stdout", err = dir / "stderr";
-  const std::string command =
-      (testing::binary_dir() / "eugene").string() + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(command.c_str());
-  Outcome run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  run.out = slurp(out);
-  run.err = slurp(err);
-  return run;
-}
-
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using testing::eugene;
+using testing::Outcome;
+using testing::quoted;
+using testing::slurp;
 
 fs::path bandai(const std::string& stem) {
   return testing::shared_dir() / "mocap" / "bandai-namco-2" / ("dataset-2_" + stem + ".bvh");

@@ -1,0 +1,193 @@
+// eugene render: frames of an exported scene (a GLB, or an `eugene animate`
+// folder holding scene.glb) as PNG files and optionally an MP4.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/args.h"
+#include "app/commands.h"
+#include "exporters/glb_reader.h"
+#include "exporters/renderer.h"
+#include "exporters/video.h"
+#include "scenes/scene_loader.h"
+
+namespace eugene::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kRenderUsage =
+    "usage: eugene render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME --scene SCENE | --eye "
+    "x,y,z "
+    "--target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]";
+
+core::Error usage(const std::string& why) {
+  return core::Error{core::ErrorCode::kUsage, why + "\n" + kRenderUsage, {}, 0};
+}
+
+core::Result<std::vector<double>> numbers(const std::string& option, const std::string& text,
+                                          char separator) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, separator)) {
+    auto value = parse_number(option, part);
+    if (!value) return std::unexpected(value.error());
+    out.push_back(*value);
+  }
+  return out;
+}
+
+core::Result<core::Vec3> point(const Args& args, const std::string& option) {
+  auto values = numbers(option, *args.value(option), ',');
+  if (!values) return std::unexpected(values.error());
+  if (values->size() != 3) return std::unexpected(usage(option + " needs x,y,z [m, world]"));
+  return core::Vec3((*values)[0], (*values)[1], (*values)[2]);
+}
+
+// "all", or comma-separated frames and inclusive ranges "a-b".
+core::Result<std::vector<int>> frame_list(const std::string& text, int frame_count) {
+  std::vector<int> frames;
+  if (text == "all") {
+    for (int f = 0; f < frame_count; ++f) frames.push_back(f);
+    return frames;
+  }
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    const std::size_t dash = part.find('-', 1);
+    auto first = parse_number("--frames", part.substr(0, dash));
+    auto last = dash == std::string::npos ? first : parse_number("--frames", part.substr(dash + 1));
+    if (!first || !last) return std::unexpected(usage("--frames: '" + part + "' is not a frame or range"));
+    const int a = static_cast<int>(*first), b = static_cast<int>(*last);
+    if (a != *first || b != *last || a < 0 || b < a || b >= frame_count)
+      return std::unexpected(
+          usage("--frames: '" + part + "' is outside frames 0.." + std::to_string(frame_count - 1)));
+    for (int f = a; f <= b; ++f) frames.push_back(f);
+  }
+  if (frames.empty()) return std::unexpected(usage("--frames: no frame given"));
+  return frames;
+}
+
+core::Result<scenes::Camera> named_camera(const Args& args, const std::string& name) {
+  const auto scene_arg = args.value("--scene");
+  if (!scene_arg)
+    return std::unexpected(usage("--camera " + name + " needs --scene SCENE (its cameras list)"));
+  fs::path file = *scene_arg;
+  if (!fs::is_regular_file(file) && file.extension().empty())
+    file = fs::path(EUGENE_ASSETS_DIR) / "scenes" / (*scene_arg + ".yaml");
+  auto scene = scenes::load_scene(file);
+  if (!scene) return std::unexpected(scene.error());
+  for (const scenes::Camera& camera : scene->cameras)
+    if (camera.name == name) return camera;
+  return core::fail(core::ErrorCode::kBadInput, "no camera named '" + name + "'", file.string());
+}
+
+}  // namespace
+
+core::Result<int> run_render(const Argv& argv) {
+  auto args = parse_args(
+      argv,
+      {"-o", "--frames", "--size", "--camera", "--scene", "--eye", "--target", "--fov", "--fps", "--video"},
+      {});
+  if (!args) return std::unexpected(args.error());
+  const auto output = args->value("-o");
+  if (args->positional.size() != 1 || !output || !args->value("--frames") || !args->value("--size"))
+    return std::unexpected(usage("render needs INPUT, --frames, --size and -o"));
+
+  exporters::RenderSettings settings;
+  {
+    const std::string size = *args->value("--size");
+    const std::size_t x = size.find('x');
+    auto w =
+        x == std::string::npos ? parse_number("--size", size) : parse_number("--size", size.substr(0, x));
+    auto h = x == std::string::npos ? w : parse_number("--size", size.substr(x + 1));
+    if (x == std::string::npos || !w || !h || *w != static_cast<int>(*w) || *h != static_cast<int>(*h))
+      return std::unexpected(usage("--size: expected WxH in pixels, e.g. 1280x720"));
+    if (*w < 16 || *w > 8192 || *h < 16 || *h > 8192)
+      return std::unexpected(usage("--size: width and height must be 16..8192 px"));
+    settings.width = static_cast<int>(*w);
+    settings.height = static_cast<int>(*h);
+  }
+  std::optional<double> fps;
+  if (const auto text = args->value("--fps")) {
+    auto value = parse_number("--fps", *text);
+    if (!value || !(*value > 0.0)) return std::unexpected(usage("--fps: expected a positive frame rate"));
+    fps = *value;
+  }
+
+  fs::path input = args->positional[0];
+  if (fs::is_directory(input)) input /= "scene.glb";
+  if (!fs::exists(input)) return core::fail(core::ErrorCode::kMissingInput, "no such file", input.string());
+  auto scene = exporters::read_gltf_scene(input, fps);
+  if (!scene) return std::unexpected(scene.error());
+  auto frames = frame_list(*args->value("--frames"), scene->frame_count);
+  if (!frames) return std::unexpected(frames.error());
+
+  const double aspect = static_cast<double>(settings.width) / settings.height;
+  scenes::Camera camera;
+  const auto camera_name = args->value("--camera");
+  if (args->value("--eye") || args->value("--target")) {
+    if (camera_name) return std::unexpected(usage("--camera and --eye/--target exclude each other"));
+    if (!args->value("--eye") || !args->value("--target"))
+      return std::unexpected(usage("--eye and --target go together"));
+    auto eye = point(*args, "--eye");
+    if (!eye) return std::unexpected(eye.error());
+    auto target = point(*args, "--target");
+    if (!target) return std::unexpected(target.error());
+    camera.name = "command line";
+    camera.eye = *eye;
+    camera.target = *target;
+    if (const auto fov = args->value("--fov")) {
+      auto degrees = parse_number("--fov", *fov);
+      if (!degrees || !(*degrees > 0.0 && *degrees < 180.0))
+        return std::unexpected(usage("--fov: expected degrees in (0, 180)"));
+      camera.fov = core::deg_to_rad(*degrees);
+    }
+  } else if (camera_name && *camera_name != "auto") {
+    auto named = named_camera(*args, *camera_name);
+    if (!named) return std::unexpected(named.error());
+    camera = *named;
+  } else {
+    camera = exporters::auto_camera(scene->bounds(), aspect);
+  }
+
+  auto renderer = exporters::Renderer::create(settings);
+  if (!renderer) return std::unexpected(renderer.error());
+  const fs::path dir = *output;
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error)
+    return core::fail(core::ErrorCode::kCannotWrite, "cannot create the folder: " + error.message(),
+                      dir.string());
+  std::optional<exporters::VideoFile> video;
+  if (const auto path = args->value("--video")) {
+    auto opened = exporters::VideoFile::open(*path, settings.width, settings.height, scene->fps);
+    if (!opened) return std::unexpected(opened.error());
+    video = std::move(*opened);
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  for (int frame : *frames) {
+    auto image = renderer->render(*scene, frame, camera);
+    if (!image) return std::unexpected(image.error());
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", frame);
+    if (auto written = exporters::write_png(dir / name, *image); !written)
+      return std::unexpected(written.error());
+    if (video)
+      if (auto added = video->add(*image); !added) return std::unexpected(added.error());
+  }
+  if (video)
+    if (auto done = video->finish(); !done) return std::unexpected(done.error());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("rendered %zu frame(s) %dx%d to %s in %.2f s (%.1f ms/frame, PNG included)\n", frames->size(),
+              settings.width, settings.height, dir.c_str(), seconds, 1000.0 * seconds / frames->size());
+  return 0;
+}
+
+}  // namespace eugene::app

@@ -1,0 +1,131 @@
+// `eugene animate` and `eugene plan` run as a user runs them: the built
+// binary, its exit status, its outputs.
+
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/pipeline/planning_scene_yaml.h"
+#include "tests/support/run_eugene.h"
+#include "tests/support/test_paths.h"
+
+namespace eugene {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::eugene;
+using testing::quoted;
+using testing::slurp;
+
+// A scene file in a temporary folder whose `motion` folder is the project's library.
+fs::path write_scene(const std::string& yaml, const std::string& name) {
+  const fs::path dir = testing::temp_dir("animate_scene_" + name);
+  fs::create_directory_symlink(testing::source_dir() / "assets" / "motion", dir / "motion");
+  const fs::path file = dir / "scene.yaml";
+  std::ofstream(file) << yaml;
+  return file;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(Animate, MariachiWritesEveryOutputAndTheGlbPassesTheKhronosValidator) {
+  const fs::path dir = testing::temp_dir("animate_mariachi") / "out";
+  const auto run = eugene("animate mariachi -o " + quoted(dir) + " --quiet", "mariachi");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "");
+  for (const char* file :
+       {"scene.glb", "eugenio.bvh", "object.json", "plan.json", "top.png", "report.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / file)) << file;
+  }
+  const auto report = nlohmann::json::parse(slurp(dir / "report.json"));
+  EXPECT_EQ(report["status"], "ok");
+  EXPECT_EQ(report["residual_collision_frames"]["after_tuning"], 0);
+  EXPECT_LE(report["actors"][0]["quality"]["grasp_error_mm"].get<double>(), 1.0);
+  const auto object = nlohmann::json::parse(slurp(dir / "object.json"));
+  EXPECT_EQ(object["frames"].size(), report["frames"].get<std::size_t>());
+
+  const fs::path validator = testing::source_dir() / "tools" / "validate" / "validate-gltf.mjs";
+  const int status =
+      std::system(("node " + quoted(validator) + " " + quoted(dir / "scene.glb") + " >/dev/null").c_str());
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0)
+      << "run scripts/setup.sh to install the validator";
+
+  // The same scene and seed give the same files.
+  const fs::path again = testing::temp_dir("animate_mariachi_again") / "out";
+  ASSERT_EQ(eugene("animate mariachi -o " + quoted(again) + " --quiet", "mariachi_again").status, 0);
+  for (const char* file : {"scene.glb", "eugenio.bvh", "object.json", "top.png"}) {
+    EXPECT_EQ(slurp(dir / file), slurp(again / file)) << file;
+  }
+}
+
+TEST(Animate, AnImpossibleTaskExitsOneWithOnlyAReport) {
+  const fs::path scene = write_scene(testing::narrow_doors_yaml(1, /*sealed=*/true, 40, 5), "sealed");
+  const fs::path dir = testing::temp_dir("animate_sealed") / "out";
+  fs::create_directories(dir);
+  std::ofstream(dir / "old.bvh") << "an earlier run";
+  const auto run = eugene("animate " + quoted(scene) + " -o " + quoted(dir) + " --quiet", "sealed");
+  EXPECT_EQ(run.status, 1) << run.err;
+  EXPECT_NE(run.err.find("plan failed: no path"), std::string::npos) << run.err;
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(dir)) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"report.json"});
+  const auto report = nlohmann::json::parse(slurp(dir / "report.json"));
+  EXPECT_EQ(report["status"], "failed");
+  EXPECT_EQ(report["failed_stage"], "plan");
+  // No staging folder is left beside DIR.
+  for (const auto& entry : fs::directory_iterator(dir.parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
+  }
+}
+
+TEST(Animate, AnObjectOutOfReachIsRefusedAtLoadWithItsLine) {
+  const std::string yaml = replaced(testing::narrow_doors_yaml(1), "start: {position: [-4.1, 0, 1.0]}",
+                                    "start: {position: [-3.0, 0, 1.0]}");
+  const fs::path scene = write_scene(yaml, "reach");
+  const fs::path dir = testing::temp_dir("animate_reach") / "out";
+  const auto run = eugene("animate " + quoted(scene) + " -o " + quoted(dir), "reach");
+  EXPECT_EQ(run.status, 65);
+  EXPECT_NE(run.err.find(scene.string() + ":"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("object: start: 'waiter' left hand is"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("outside its reach"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Animate, ABadSceneIsOneLineNamingFileAndLine) {
+  const fs::path scene =
+      write_scene(replaced(testing::narrow_doors_yaml(1), "name: narrow_doors", "nmae: x"), "bad");
+  const fs::path dir = testing::temp_dir("animate_bad") / "out";
+  const auto run = eugene("animate " + quoted(scene) + " -o " + quoted(dir), "bad");
+  EXPECT_EQ(run.status, 65);
+  EXPECT_EQ(run.err.rfind(scene.string() + ":2: ", 0), 0u) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Plan, WritesThePathItsTrajectoryAndATopView) {
+  const fs::path dir = testing::temp_dir("plan_mariachi");
+  const auto run = eugene(
+      "plan mariachi -o " + quoted(dir / "plan.json") + " --png " + quoted(dir / "top.png") + " --quiet",
+      "plan");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto plan = nlohmann::json::parse(slurp(dir / "plan.json"));
+  EXPECT_TRUE(plan["found"].get<bool>());
+  const auto& trajectory = plan["trajectory"];
+  ASSERT_GT(trajectory["frames"].get<int>(), 1);
+  const auto& samples = trajectory["actors"][0]["samples"];
+  EXPECT_EQ(samples.size(), trajectory["frames"].get<std::size_t>());
+  EXPECT_EQ(samples.front()[3].get<double>(), 0.0);  // at rest at both ends
+  EXPECT_EQ(samples.back()[3].get<double>(), 0.0);
+  EXPECT_EQ(slurp(dir / "top.png").substr(1, 3), "PNG");
+}
+
+}  // namespace
+}  // namespace eugene
