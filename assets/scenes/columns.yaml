@@ -63,7 +63,7 @@ object:
 
 planning:
   stop_after: 100
-  time_budget: 10
+  time_budget: 30
   resolution: 0.02
 
 cameras:

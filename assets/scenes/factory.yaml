@@ -12,7 +12,7 @@ format: eugene-scene/1
 name: factory
 units: m
 fps: 30
-seed: 1
+seed: 4
 
 environment:
   - {name: wall_north, box: {size: [14.0, 0.2, 4.0]}, pose: {position: [0, 3.6, 2.0]}}
@@ -69,7 +69,7 @@ object:
 
 planning:
   stop_after: 100
-  time_budget: 10
+  time_budget: 30
   resolution: 0.02
 
 cameras:

@@ -58,7 +58,7 @@ object:
 
 planning:
   stop_after: 150
-  time_budget: 8
+  time_budget: 30
   resolution: 0.02
 
 cameras:

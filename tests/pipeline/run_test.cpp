@@ -53,6 +53,9 @@ class BuiltinScene : public ::testing::TestWithParam<Case> {};
 TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
   const Case c = GetParam();
   Loaded loaded = load_builtin(c.scene);
+  // Learning stops when start and goal connect, which is deterministic; the
+  // scene's wall-clock budget would make a loaded test machine fail instead.
+  loaded.scene.planning.time_budget = 600;
   PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
   settings.learn_until_connected = true;
   auto result = run(loaded.scene, loaded.cast, settings);

@@ -445,9 +445,8 @@ std::vector<WalkSpec> default_library() {
       {"walk_v150_right30", 1.5, -30 * d},
       // Slow, tight turns: what a person carrying something does in a narrow
       // room, and what lets the planner bend a path within a door's width.
-      {"walk_v040_straight", 0.4, 0.0},    {"walk_v040_left45", 0.4, 45 * d},
-      {"walk_v040_right45", 0.4, -45 * d}, {"walk_v060_left60", 0.6, 60 * d},
-      {"walk_v060_right60", 0.6, -60 * d},
+      {"walk_v080_left65", 0.8, 65 * d},   {"walk_v080_right65", 0.8, -65 * d},
+      {"walk_v100_left80", 1.0, 80 * d},   {"walk_v100_right80", 1.0, -80 * d},
   };
 }
 
