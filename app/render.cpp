@@ -10,9 +10,9 @@
 
 #include "app/args.h"
 #include "app/commands.h"
+#include "exporters/frames.h"
 #include "exporters/glb_reader.h"
 #include "exporters/renderer.h"
-#include "exporters/video.h"
 #include "scenes/scene_loader.h"
 
 namespace eugene::app {
@@ -156,37 +156,14 @@ core::Result<int> run_render(const Argv& argv) {
     camera = exporters::auto_camera(scene->bounds(), aspect);
   }
 
-  auto renderer = exporters::Renderer::create(settings);
-  if (!renderer) return std::unexpected(renderer.error());
-  const fs::path dir = *output;
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error)
-    return core::fail(core::ErrorCode::kCannotWrite, "cannot create the folder: " + error.message(),
-                      dir.string());
-  std::optional<exporters::VideoFile> video;
-  if (const auto path = args->value("--video")) {
-    auto opened = exporters::VideoFile::open(*path, settings.width, settings.height, scene->fps);
-    if (!opened) return std::unexpected(opened.error());
-    video = std::move(*opened);
-  }
-
   const auto start = std::chrono::steady_clock::now();
-  for (int frame : *frames) {
-    auto image = renderer->render(*scene, frame, camera);
-    if (!image) return std::unexpected(image.error());
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.png", frame);
-    if (auto written = exporters::write_png(dir / name, *image); !written)
-      return std::unexpected(written.error());
-    if (video)
-      if (auto added = video->add(*image); !added) return std::unexpected(added.error());
-  }
-  if (video)
-    if (auto done = video->finish(); !done) return std::unexpected(done.error());
+  exporters::FramesRequest request{*frames, camera, settings, *output, std::nullopt};
+  if (const auto video = args->value("--video")) request.video = *video;
+  if (auto written = exporters::write_frames(*scene, request); !written)
+    return std::unexpected(written.error());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("rendered %zu frame(s) %dx%d to %s in %.2f s (%.1f ms/frame, PNG included)\n", frames->size(),
-              settings.width, settings.height, dir.c_str(), seconds, 1000.0 * seconds / frames->size());
+              settings.width, settings.height, output->c_str(), seconds, 1000.0 * seconds / frames->size());
   return 0;
 }
 

@@ -15,3 +15,5 @@ target_compile_definitions(bench_locomotion PRIVATE EUGENE_SOURCE_DIR="${PROJECT
 eugene_benchmark(bench_planner bench_planner.cpp eugene_pipeline)
 target_include_directories(bench_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(bench_planner PRIVATE ${OMPL_LIBRARIES})
+eugene_benchmark(bench_renderer bench_renderer.cpp eugene_exporters)
+target_compile_definitions(bench_renderer PRIVATE EUGENE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
   libfcl-dev libassimp-dev libyaml-cpp-dev
   libopencv-dev
+  libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   assimp-testmodels

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/files.h"
+#include "exporters/frames.h"
 #include "exporters/glb_reader.h"
 #include "exporters/gltf_export.h"
 #include "exporters/image_compare.h"
@@ -245,6 +246,40 @@ TEST(Renderer, TheSameInputGivesTheSamePng) {
   EXPECT_EQ(*a, *c);
 }
 
+TEST(Renderer, WriteFramesNamesFilesBySceneFrameAndMatchesSingleRenders) {
+  const WalkScene walk;
+  auto scene = from_export(walk.scene);
+  ASSERT_TRUE(scene.has_value()) << scene.error().what();
+  const fs::path dir = testing::temp_dir("renderer-frames");
+  FramesRequest request;
+  request.frames = {59, 3};
+  request.camera = golden_camera(*scene);
+  request.settings.width = kWidth;
+  request.settings.height = kHeight;
+  request.dir = dir / "frames";
+  request.video = dir / "walk.mp4";
+  ASSERT_TRUE(write_frames(*scene, request).has_value());
+  EXPECT_TRUE(fs::exists(dir / "walk.mp4"));
+  std::optional<Renderer> renderer = make_renderer();
+  ASSERT_TRUE(renderer);
+  for (int frame : request.frames) {
+    const auto file = read_png(request.dir / frame_file_name(frame));
+    ASSERT_TRUE(file.has_value()) << frame_file_name(frame);
+    EXPECT_EQ(*file, render_frame(*renderer, *scene, frame, request.camera));
+  }
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(request.dir)) ++files;
+  EXPECT_EQ(files, 2);
+
+  request.frames = {0, 60};  // one past the end
+  request.dir = dir / "refused";
+  request.video.reset();
+  const auto refused = write_frames(*scene, request);
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error().code, core::ErrorCode::kBadInput);
+  EXPECT_FALSE(fs::exists(request.dir));
+}
+
 // Run by the next test in a child process: renders the golden middle frame to
 // $EUGENE_RENDER_CHILD_OUT, or reports the renderer's error there.
 TEST(RendererChild, RenderToFile) {
@@ -290,6 +325,7 @@ TEST(Renderer, WithoutAnEglDriverItFailsWithAClearError) {
   const std::string report =
       run_child("__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json __EGL_VENDOR_LIBRARY_DIRS=/nonexistent",
                 dir / "report.txt");
+  if (report.rfind("\x89PNG", 0) == 0) GTEST_SKIP() << "libEGL is not glvnd's: its vendor cannot be hidden";
   EXPECT_EQ(report.rfind("error: render: ", 0), 0u) << report;
   EXPECT_NE(report.find("EGL"), std::string::npos) << report;
 }
