@@ -132,6 +132,16 @@ class Tuner {
         for (const Block& block : blocks(a, chain)) report.actions.push_back(solve(a, chain, block, report));
       }
     }
+    // Hands that cannot reach their grasp frame (the planner's reach shell
+    // is a model; the animated shoulder sways): the object is re-sampled
+    // nearby, as for a grasp chain the arms cannot solve.
+    for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a) {
+      for (int h = 0; h < 2; ++h) {
+        const BodyChain chain = h == 0 ? BodyChain::kLeftArm : BodyChain::kRightArm;
+        for (const Block& block : reach_blocks(a, h))
+          report.actions.push_back(reach(a, chain, block, report));
+      }
+    }
   }
 
  private:
@@ -158,6 +168,44 @@ class Tuner {
       }
     }
     return found;
+  }
+
+  std::vector<Block> reach_blocks(int actor, int slot) const {
+    std::vector<Block> found;
+    const HandTrack& hand = animation_.actors[actor].hands[slot];
+    if (!hand.holds) return found;
+    for (int f = 0; f < frames(); ++f) {
+      if (hand.error[f] <= kGraspTolerance) continue;
+      if (!found.empty() && f - found.back().last <= settings_.merge_gap) {
+        found.back().last = f;
+      } else {
+        found.push_back({f, f, "out of reach"});
+      }
+    }
+    return found;
+  }
+
+  TuningAction reach(int actor, BodyChain chain, const Block& block, TuningReport& report) {
+    actor_ = actor;
+    TuningAction action{actor, chain, block.first, block.last, block.obstacle, "unsolved", 0.0};
+    const int grow_step = std::max(1, blend_ / 3);
+    for (int grow = 0; grow <= 3 * blend_; grow += grow_step) {
+      const Block b{std::max(0, block.first - grow), std::min(frames() - 1, block.last + grow),
+                    block.obstacle};
+      if (auto shift = move_object(b)) {
+        action.method = "object re-sampling", action.amount = *shift, action.first = b.first,
+        action.last = b.last;
+        return action;
+      }
+    }
+    mark_unsolved(block, report);
+    return action;
+  }
+
+  void mark_unsolved(const Block& block, TuningReport& report) const {
+    std::set<int> pieces(report.unsolved_pieces.begin(), report.unsolved_pieces.end());
+    for (int f = block.first; f <= block.last; ++f) pieces.insert(timed_.piece[f]);
+    report.unsolved_pieces.assign(pieces.begin(), pieces.end());
   }
 
   Saved save(int first, int last) const {
@@ -298,11 +346,7 @@ class Tuner {
       }
       if (action.method != "unsolved") action.first = b.first, action.last = b.last;
     }
-    if (action.method == "unsolved") {
-      std::set<int> pieces(report.unsolved_pieces.begin(), report.unsolved_pieces.end());
-      for (int f = block.first; f <= block.last; ++f) pieces.insert(timed_.piece[f]);
-      report.unsolved_pieces.assign(pieces.begin(), pieces.end());
-    }
+    if (action.method == "unsolved") mark_unsolved(block, report);
     return action;
   }
 

@@ -12,7 +12,10 @@
 //    (bisection);
 //  - spine–head: the spine, neck and head bend together, forward, sideways
 //    or back, by the smallest angle that clears (bisection);
-//  - the legs cannot be tuned: the block is left for failure recovery.
+//  - the legs cannot be tuned: the block is left for failure recovery;
+//  - a hand that cannot reach its grasp frame (more than 1 mm off: the
+//    planner's reach shell is a model, the animated shoulders sway) gets the
+//    object re-sampled nearby, as a grasp chain the arms cannot solve.
 
 #include <optional>
 #include <string>

@@ -78,7 +78,10 @@ TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
       for (int f = 0; f < animation.frame_count(); ++f) {
         const core::Transform palm = retarget::hand_frame(arm, actor.clip.skeleton, actor.clip.frames[f]);
         const core::Transform want = palm_world(animation.object[f], hand.grasp);
-        ASSERT_LE((palm.translation() - want.translation()).norm(), 1e-3) << "actor " << a << " frame " << f;
+        ASSERT_LE((palm.translation() - want.translation()).norm(), 1e-3)
+            << "actor " << a << " frame " << f << " recorded " << hand.error[f] << " beyond limits "
+            << static_cast<int>(hand.beyond_limits[f]) << " hand "
+            << (hand.grasp.hand == scenes::Hand::kLeft ? "left" : "right");
         const core::Mat3 got = palm.linear() * grasp_to_hand(arm);
         ASSERT_LE(core::rotation_angle_between(core::Quat(got), core::Quat(want.linear())), 1e-6)
             << "actor " << a << " frame " << f;
