@@ -197,8 +197,11 @@ core::Result<int> run_animate(const Argv& argv) {
                       "[--json-progress] [--full-roadmap]");
   }
   const Progress progress(*args);
+  const auto load_begin = std::chrono::steady_clock::now();
   auto job = load_scene_job(args->positional.empty() ? "mariachi" : args->positional[0], *args, progress);
   if (!job) return std::unexpected(job.error());
+  const double load_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - load_begin).count();
 
   auto run = pipeline::run(
       job->scene, job->cast, job->planner,
@@ -224,7 +227,10 @@ core::Result<int> run_animate(const Argv& argv) {
     }
     export_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }
-  const auto report = report_json(*job, *run, export_seconds);
+  auto report = report_json(*job, *run, export_seconds);
+  // Reading the scene and the motion libraries (BVH parsing, gait analysis,
+  // the velocity space): before the thesis' stages, so reported apart.
+  report["timings_s"]["scene_and_library_load"] = load_seconds;
   if (auto written = core::write_file_atomic(staged / "report.json", report.dump(2) + "\n"); !written) {
     fs::remove_all(staged, ec);
     return std::unexpected(written.error());
