@@ -87,8 +87,9 @@ TEST(Timing, ATurnSlowsToTheTurnRateAndTheHullsSpeed) {
   EXPECT_EQ(timed->figures[0].outside_hull_frames, 0);
 }
 
-TEST(Timing, PlannedTrayPathStaysFreeAndLinkedAtEveryFrame) {
-  const auto scene = testing::load_test_scene(testing::narrow_doors_yaml(3), "timing_doors");
+// Plans the scene's query, times the path and checks every timed frame: the
+// limits, the link at every frame and, when `free`, no collision either.
+void expect_timed_plan_valid(const scenes::Scene& scene, bool free) {
   PlannerSettings planner_settings;
   planner_settings.learn_until_connected = true;
   auto planner = Planner::make(scene, default_reach(scene), planner_settings);
@@ -98,28 +99,20 @@ TEST(Timing, PlannedTrayPathStaysFreeAndLinkedAtEveryFrame) {
   auto timed = time_path(outcome->path, scene, TimingSettings{});
   ASSERT_TRUE(timed) << timed.error().what();
   expect_within_limits(scene, outcome->path, *timed);
+  ASSERT_EQ(timed->actors.size(), scene.actors.size());
+  for (const auto& actor : timed->actors) EXPECT_EQ(actor.samples.size(), timed->frames.size());
   for (std::size_t n = 0; n < timed->frames.size(); ++n) {
     EXPECT_FALSE(planner->model().link_break(timed->frames[n])) << "frame " << n;
-    EXPECT_FALSE(planner->model().collision(timed->frames[n], false)) << "frame " << n;
+    if (free) EXPECT_FALSE(planner->model().collision(timed->frames[n], false)) << "frame " << n;
   }
 }
 
+TEST(Timing, PlannedTrayPathStaysFreeAndLinkedAtEveryFrame) {
+  expect_timed_plan_valid(testing::load_test_scene(testing::narrow_doors_yaml(3), "timing_doors"), true);
+}
+
 TEST(Timing, TwoPortersShareOneClockAndKeepThePlateInReach) {
-  const auto scene = testing::load_test_scene(testing::two_porters_yaml(2), "timing_porters");
-  PlannerSettings planner_settings;
-  planner_settings.learn_until_connected = true;
-  auto planner = Planner::make(scene, default_reach(scene), planner_settings);
-  ASSERT_TRUE(planner);
-  auto outcome = planner->plan();
-  ASSERT_TRUE(outcome && outcome->found);
-  auto timed = time_path(outcome->path, scene, TimingSettings{});
-  ASSERT_TRUE(timed) << timed.error().what();
-  expect_within_limits(scene, outcome->path, *timed);
-  ASSERT_EQ(timed->actors.size(), 2u);
-  EXPECT_EQ(timed->actors[0].samples.size(), timed->actors[1].samples.size());
-  for (std::size_t n = 0; n < timed->frames.size(); ++n) {
-    EXPECT_FALSE(planner->model().link_break(timed->frames[n])) << "frame " << n;
-  }
+  expect_timed_plan_valid(testing::load_test_scene(testing::two_porters_yaml(2), "timing_porters"), true);
 }
 
 TEST(Timing, StartEqualToGoalIsAStillTrajectory) {
