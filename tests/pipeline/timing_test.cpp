@@ -88,8 +88,8 @@ TEST(Timing, ATurnSlowsToTheTurnRateAndTheHullsSpeed) {
 }
 
 // Plans the scene's query, times the path and checks every timed frame: the
-// limits, the link at every frame and, when `free`, no collision either.
-void expect_timed_plan_valid(const scenes::Scene& scene, bool free) {
+// limits, the link and no collision at every frame.
+void expect_timed_plan_valid(const scenes::Scene& scene) {
   PlannerSettings planner_settings;
   planner_settings.learn_until_connected = true;
   auto planner = Planner::make(scene, default_reach(scene), planner_settings);
@@ -103,16 +103,16 @@ void expect_timed_plan_valid(const scenes::Scene& scene, bool free) {
   for (const auto& actor : timed->actors) EXPECT_EQ(actor.samples.size(), timed->frames.size());
   for (std::size_t n = 0; n < timed->frames.size(); ++n) {
     EXPECT_FALSE(planner->model().link_break(timed->frames[n])) << "frame " << n;
-    if (free) EXPECT_FALSE(planner->model().collision(timed->frames[n], false)) << "frame " << n;
+    EXPECT_FALSE(planner->model().collision(timed->frames[n], false)) << "frame " << n;
   }
 }
 
 TEST(Timing, PlannedTrayPathStaysFreeAndLinkedAtEveryFrame) {
-  expect_timed_plan_valid(testing::load_test_scene(testing::narrow_doors_yaml(3), "timing_doors"), true);
+  expect_timed_plan_valid(testing::load_test_scene(testing::narrow_doors_yaml(3), "timing_doors"));
 }
 
 TEST(Timing, TwoPortersShareOneClockAndKeepThePlateInReach) {
-  expect_timed_plan_valid(testing::load_test_scene(testing::two_porters_yaml(2), "timing_porters"), true);
+  expect_timed_plan_valid(testing::load_test_scene(testing::two_porters_yaml(2), "timing_porters"));
 }
 
 TEST(Timing, StartEqualToGoalIsAStillTrajectory) {
