@@ -74,4 +74,4 @@ planning:
   resolution: 0.02
 
 cameras:
-  - {name: overview, eye: [0, -5.5, 4.5], target: [0, 0, 0.8], fov: 55}
+  - {name: overview, eye: [-3.1, -2.2, 2.5], target: [0.6, 0.4, 0.8], fov: 60}
