@@ -73,4 +73,4 @@ planning:
   resolution: 0.02
 
 cameras:
-  - {name: overview, eye: [-3, -10, 6], target: [0, 0, 1.0], fov: 55}
+  - {name: overview, eye: [-6.6, -3.3, 3.4], target: [1.0, 0.6, 1.0], fov: 60}

@@ -62,4 +62,4 @@ planning:
   resolution: 0.02
 
 cameras:
-  - {name: overview, eye: [0, -7, 6], target: [0, 0, 0.8], fov: 55}
+  - {name: overview, eye: [0.1, -2.4, 5.5], target: [0.1, 0.0, 0.5], fov: 80}
