@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 #include "app/commands.h"
 #include "app/scene_job.h"
@@ -139,20 +140,7 @@ core::Result<void> write_scene_glb(const fs::path& file, const SceneJob& job,
   return exporters::write_gltf(scene, file, exporters::GltfFormat::kGlb);
 }
 
-core::Result<void> write_outputs(const fs::path& dir, const SceneJob& job, const pipeline::RunResult& run) {
-  if (auto written = write_scene_glb(dir / "scene.glb", job, run); !written) return written;
-  for (std::size_t a = 0; a < run.animation.actors.size(); ++a) {
-    if (auto saved = mocap::save_bvh(dir / (job.scene.actors[a].name + ".bvh"), run.animation.actors[a].clip);
-        !saved)
-      return saved;
-  }
-  if (auto written = core::write_file_atomic(
-          dir / "object.json", object_json(run.animation, job.scene.object.name).dump(1) + "\n");
-      !written)
-    return written;
-  const auto plan = plan_json(job, run.plan, &run.timed, run.seconds.trajectory);
-  if (auto written = core::write_file_atomic(dir / "plan.json", plan.dump(1) + "\n"); !written)
-    return written;
+exporters::TopViewContent top_view(const SceneJob& job, const pipeline::RunResult& run) {
   exporters::TopViewContent view;
   for (std::size_t a = 0; a < run.timed.actors.size(); ++a) {
     exporters::TopViewPath path;
@@ -164,7 +152,39 @@ core::Result<void> write_outputs(const fs::path& dir, const SceneJob& job, const
     view.actors.push_back(std::move(path));
   }
   view.object_poses = run.animation.object;
-  return exporters::save_top_view(dir / "top.png", job.scene, view);
+  return view;
+}
+
+// Writes every output into `dir`; per file the time it took [s] and its size
+// [bytes], for the report.
+core::Result<nlohmann::ordered_json> write_outputs(const fs::path& dir, const SceneJob& job,
+                                                   const pipeline::RunResult& run) {
+  using Writer = std::function<core::Result<void>(const fs::path&)>;
+  std::vector<std::pair<std::string, Writer>> outputs;
+  outputs.emplace_back("scene.glb", [&](const fs::path& file) { return write_scene_glb(file, job, run); });
+  for (std::size_t a = 0; a < run.animation.actors.size(); ++a) {
+    outputs.emplace_back(job.scene.actors[a].name + ".bvh", [&, a](const fs::path& file) {
+      return mocap::save_bvh(file, run.animation.actors[a].clip);
+    });
+  }
+  outputs.emplace_back("object.json", [&](const fs::path& file) {
+    return core::write_file_atomic(file, object_json(run.animation, job.scene.object.name).dump(1) + "\n");
+  });
+  outputs.emplace_back("plan.json", [&](const fs::path& file) {
+    return core::write_file_atomic(
+        file, plan_json(job, run.plan, &run.timed, run.seconds.trajectory).dump(1) + "\n");
+  });
+  outputs.emplace_back("top.png", [&](const fs::path& file) {
+    return exporters::save_top_view(file, job.scene, top_view(job, run));
+  });
+  nlohmann::ordered_json files = nlohmann::json::array();
+  for (const auto& [name, write] : outputs) {
+    const auto begin = std::chrono::steady_clock::now();
+    if (auto written = write(dir / name); !written) return std::unexpected(written.error());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    files.push_back({{"file", name}, {"seconds", seconds}, {"bytes", fs::file_size(dir / name)}});
+  }
+  return files;
 }
 
 // Replaces `dir` by `staged` (both in the same parent folder).
@@ -218,19 +238,23 @@ core::Result<int> run_animate(const Argv& argv) {
                       staged.string());
 
   double export_seconds = 0.0;
+  nlohmann::ordered_json files = nlohmann::json::array();
   if (run->ok) {
     progress.stage("export", dir.string());
     const auto begin = std::chrono::steady_clock::now();
-    if (auto written = write_outputs(staged, *job, *run); !written) {
+    auto written = write_outputs(staged, *job, *run);
+    if (!written) {
       fs::remove_all(staged, ec);
       return std::unexpected(written.error());
     }
+    files = std::move(*written);
     export_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }
   auto report = report_json(*job, *run, export_seconds);
   // Reading the scene and the motion libraries (BVH parsing, gait analysis,
   // the velocity space): before the thesis' stages, so reported apart.
   report["timings_s"]["scene_and_library_load"] = load_seconds;
+  report["outputs"] = files;
   if (auto written = core::write_file_atomic(staged / "report.json", report.dump(2) + "\n"); !written) {
     fs::remove_all(staged, ec);
     return std::unexpected(written.error());
