@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "mocap/locomotion.h"
+
 namespace eugene::pipeline {
 
 core::Result<Cast> load_cast(const scenes::Scene& scene, const mocap::MotionLibrarySettings& settings) {
@@ -17,7 +19,15 @@ core::Result<Cast> load_cast(const scenes::Scene& scene, const mocap::MotionLibr
     }
     CastMember member;
     member.library = library;
-    auto reach = ReachModel::from_skeleton(library->skeleton(), library->roles());
+    // Measured on the controller's own standing pose, which every library
+    // has, rather than the file's rest pose, which need not be a person standing.
+    mocap::Trajectory still;
+    still.fps = scene.fps;
+    still.samples.resize(2);
+    auto standing = mocap::animate_locomotion(still, *library);
+    if (!standing) return std::unexpected(standing.error());
+    auto reach =
+        ReachModel::from_skeleton(library->skeleton(), library->roles(), &standing->clip.frames.front());
     if (!reach) return std::unexpected(reach.error());
     member.reach = *reach;
     for (auto side : {retarget::ArmSide::kLeft, retarget::ArmSide::kRight}) {

@@ -55,7 +55,8 @@ std::string ReachModel::validate() const {
 ReachModel ReachModel::human_default() { return proportional(1.42, 0.19, 0.60); }
 
 core::Result<ReachModel> ReachModel::from_skeleton(const mocap::Skeleton& skeleton,
-                                                   const mocap::JointRoles& roles) {
+                                                   const mocap::JointRoles& roles,
+                                                   const mocap::Pose* standing) {
   const auto valid = [&](int joint) { return joint >= 0 && joint < skeleton.size(); };
   for (const mocap::ArmRoles* arm : {&roles.left_arm, &roles.right_arm}) {
     if (!valid(arm->shoulder) || !valid(arm->elbow) || !valid(arm->wrist)) {
@@ -65,7 +66,7 @@ core::Result<ReachModel> ReachModel::from_skeleton(const mocap::Skeleton& skelet
   const std::vector<int> feet = {roles.left_leg.ankle, roles.right_leg.ankle, roles.left_leg.toe,
                                  roles.right_leg.toe};
   std::vector<core::Vec3> position;
-  mocap::joint_positions(skeleton, mocap::rest_pose(skeleton), position);
+  mocap::joint_positions(skeleton, standing ? *standing : mocap::rest_pose(skeleton), position);
   double floor = std::numeric_limits<double>::infinity();
   for (int foot : feet) {
     if (valid(foot)) floor = std::min(floor, position[foot].z());

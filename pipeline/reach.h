@@ -45,8 +45,12 @@ struct ReachModel {
   // shoulder height above the lowest foot joint, half the shoulder span, and
   // the arm's length (upper arm + forearm, plus a palm of 10 % of that). The
   // ratios of human_default() are kept, so a taller skeleton reaches further.
+  // `standing`, when given, is measured instead of the rest pose: some
+  // captures' rest poses are not a standing figure (the Bandai Namco one has
+  // every bone along one axis).
   static core::Result<ReachModel> from_skeleton(const mocap::Skeleton& skeleton,
-                                                const mocap::JointRoles& roles);
+                                                const mocap::JointRoles& roles,
+                                                const mocap::Pose* standing = nullptr);
 };
 
 }  // namespace eugene::pipeline

@@ -504,7 +504,8 @@ TuningReport tune(Animation& animation, const TimedPath& timed, const Cast& cast
                   core::Rng& rng, const TuningSettings& settings) {
   TuningReport report;
   report.colliding_frames_before = count_colliding_frames(animation, checker);
-  if (report.colliding_frames_before > 0) Tuner(animation, timed, cast, checker, rng, settings).run(report);
+  // Also without collisions: a hand may be off its grasp.
+  Tuner(animation, timed, cast, checker, rng, settings).run(report);
   report.colliding_frames_after = count_colliding_frames(animation, checker);
   return report;
 }
