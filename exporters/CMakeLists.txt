@@ -8,3 +8,5 @@ target_link_libraries(eugene_exporters PRIVATE assimp::assimp nlohmann_json::nlo
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(OpenCV REQUIRED COMPONENTS videoio)
 target_link_libraries(eugene_exporters PRIVATE OpenGL::OpenGL OpenGL::EGL opencv_videoio)
+# FBX goes through headless Blender (fbx_export.cpp) and its scripts here.
+target_compile_definitions(eugene_exporters PRIVATE EUGENE_BLENDER_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/tools/blender")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs every Debian package Eugene needs to build, test and benchmark, and
-# the npm packages of tools/validate (the Khronos glTF validator the exporter
-# tests run). Non-interactive and idempotent; runs as root or through sudo.
+# Installs every Debian package Eugene needs to build, test and benchmark
+# (Blender converts GLB to FBX and checks exports headless), and the npm
+# packages of tools/validate (the Khronos glTF validator and three.js the
+# exporter tests run). Non-interactive and idempotent; runs as root or through sudo.
 set -euo pipefail
 
 packages=(
@@ -14,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   assimp-testmodels
   nodejs npm
+  blender python3-numpy
 )
 
 missing=()
