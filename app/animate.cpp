@@ -10,11 +10,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <sstream>
 
 #include "app/commands.h"
 #include "app/scene_job.h"
 #include "core/files.h"
 #include "exporters/body_mesh.h"
+#include "exporters/fbx_export.h"
 #include "exporters/gltf_export.h"
 #include "exporters/top_view.h"
 #include "mocap/bvh.h"
@@ -140,6 +142,30 @@ core::Result<void> write_scene_glb(const fs::path& file, const SceneJob& job,
   return exporters::write_gltf(scene, file, exporters::GltfFormat::kGlb);
 }
 
+// Which animation files a run writes besides the report, plan, track and
+// top view. The GLB is the source of the FBX, so asking for FBX writes it too.
+struct Formats {
+  bool glb = true, fbx = false, bvh = true;
+};
+
+core::Result<Formats> parse_formats(const std::string& list) {
+  Formats formats{false, false, false};
+  std::stringstream in(list);
+  for (std::string word; std::getline(in, word, ',');) {
+    if (word == "glb") {
+      formats.glb = true;
+    } else if (word == "fbx") {
+      formats.fbx = formats.glb = true;
+    } else if (word == "bvh") {
+      formats.bvh = true;
+    } else {
+      return core::fail(core::ErrorCode::kUsage, "--format: '" + word + "' is not one of glb, fbx, bvh");
+    }
+  }
+  if (!formats.glb && !formats.bvh) return core::fail(core::ErrorCode::kUsage, "--format: no format given");
+  return formats;
+}
+
 exporters::TopViewContent top_view(const SceneJob& job, const pipeline::RunResult& run) {
   exporters::TopViewContent view;
   for (std::size_t a = 0; a < run.timed.actors.size(); ++a) {
@@ -158,11 +184,18 @@ exporters::TopViewContent top_view(const SceneJob& job, const pipeline::RunResul
 // Writes every output into `dir`; per file the time it took [s] and its size
 // [bytes], for the report.
 core::Result<nlohmann::ordered_json> write_outputs(const fs::path& dir, const SceneJob& job,
-                                                   const pipeline::RunResult& run) {
+                                                   const pipeline::RunResult& run, const Formats& formats) {
   using Writer = std::function<core::Result<void>(const fs::path&)>;
   std::vector<std::pair<std::string, Writer>> outputs;
-  outputs.emplace_back("scene.glb", [&](const fs::path& file) { return write_scene_glb(file, job, run); });
-  for (std::size_t a = 0; a < run.animation.actors.size(); ++a) {
+  if (formats.glb) {
+    outputs.emplace_back("scene.glb", [&](const fs::path& file) { return write_scene_glb(file, job, run); });
+  }
+  if (formats.fbx) {
+    outputs.emplace_back("scene.fbx", [&](const fs::path& file) {
+      return exporters::write_fbx(dir / "scene.glb", file, job.scene.fps);
+    });
+  }
+  for (std::size_t a = 0; formats.bvh && a < run.animation.actors.size(); ++a) {
     outputs.emplace_back(job.scene.actors[a].name + ".bvh", [&, a](const fs::path& file) {
       return mocap::save_bvh(file, run.animation.actors[a].clip);
     });
@@ -207,14 +240,22 @@ core::Result<void> move_into_place(const fs::path& staged, const fs::path& dir) 
 }  // namespace
 
 core::Result<int> run_animate(const Argv& argv) {
-  auto args = parse_args(argv, {"-o", "--roadmap", "--search-path"},
+  auto args = parse_args(argv, {"-o", "--roadmap", "--search-path", "--format"},
                          {"--quiet", "--json-progress", "--full-roadmap"});
   if (!args) return std::unexpected(args.error());
   const auto output = args->value("-o");
   if (args->positional.size() > 1 || !output) {
     return core::fail(core::ErrorCode::kUsage,
-                      "usage: eugene animate [SCENE] -o DIR [--roadmap FILE] [--search-path DIRS] [--quiet] "
+                      "usage: eugene animate [SCENE] -o DIR [--format glb,fbx,bvh] [--roadmap FILE] "
+                      "[--search-path DIRS] [--quiet] "
                       "[--json-progress] [--full-roadmap]");
+  }
+  auto formats = parse_formats(args->value("--format").value_or("glb,bvh"));
+  if (!formats) return std::unexpected(formats.error());
+  // Before any work: a missing converter must not cost a whole run.
+  if (formats->fbx && !exporters::fbx_export_available()) {
+    return core::fail(core::ErrorCode::kUsage,
+                      "FBX export needs Blender (Debian package blender): install it or choose --format glb");
   }
   const Progress progress(*args);
   const auto load_begin = std::chrono::steady_clock::now();
@@ -242,7 +283,7 @@ core::Result<int> run_animate(const Argv& argv) {
   if (run->ok) {
     progress.stage("export", dir.string());
     const auto begin = std::chrono::steady_clock::now();
-    auto written = write_outputs(staged, *job, *run);
+    auto written = write_outputs(staged, *job, *run, *formats);
     if (!written) {
       fs::remove_all(staged, ec);
       return std::unexpected(written.error());

@@ -40,14 +40,19 @@ Commands:
         model:// meshes, separated by ':'. --png draws a top view. Exit 1
         when there is no path (PLAN.json says why).
 
-  animate [SCENE] -o DIR [--roadmap FILE] [--search-path DIRS] [--quiet]
-          [--json-progress] [--full-roadmap]
+  animate [SCENE] -o DIR [--format glb,fbx,bvh] [--roadmap FILE]
+          [--search-path DIRS] [--quiet] [--json-progress] [--full-roadmap]
         The whole pipeline: plan, trajectory, locomotion, arms on the
         object, residual-collision tuning, failure recovery (at most
         planning.max_tries plans). SCENE defaults to the built-in mariachi.
-        DIR receives one BVH per actor, object.json (the object's track),
-        plan.json, top.png and report.json (stage timings, quality figures,
-        what tuning changed); it is replaced only when the run is complete.
+        DIR receives scene.glb (skinned actors, the object, the environment;
+        glTF 2, Y up, metres), one BVH per actor, object.json (the object's
+        track), plan.json, top.png and report.json (stage timings, quality
+        figures, what tuning changed, every output's size and write time);
+        it is replaced only when the run is complete. --format picks the
+        animation files (default glb,bvh); fbx converts the GLB with headless
+        Blender (Debian package blender; scripts/setup.sh installs it) and
+        fails at once, exit 64, when Blender is missing.
         When the task is impossible DIR holds only report.json saying which
         stage failed and why, and the exit status is 1. Progress goes to
         stderr: --quiet for none, --json-progress for one JSON object a line.

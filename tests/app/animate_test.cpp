@@ -110,6 +110,21 @@ TEST(Animate, ABadSceneIsOneLineNamingFileAndLine) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
+TEST(Animate, FormatsAreCheckedBeforeAnyWork) {
+  const fs::path dir = testing::temp_dir("animate_formats") / "out";
+  const auto unknown = eugene("animate mariachi --format obj -o " + quoted(dir), "format_obj");
+  EXPECT_EQ(unknown.status, 64);
+  EXPECT_NE(unknown.err.find("--format: 'obj' is not one of glb, fbx, bvh"), std::string::npos)
+      << unknown.err;
+  // Without Blender on the PATH, FBX is refused at once, naming what to install.
+  const auto no_blender = eugene("animate mariachi --format fbx -o " + quoted(dir) + " --quiet", "format_fbx",
+                                 "PATH=/nonexistent ");
+  EXPECT_EQ(no_blender.status, 64);
+  EXPECT_NE(no_blender.err.find("FBX export needs Blender (Debian package blender)"), std::string::npos)
+      << no_blender.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
 TEST(Plan, WritesThePathItsTrajectoryAndATopView) {
   const fs::path dir = testing::temp_dir("plan_mariachi");
   const auto run = eugene(

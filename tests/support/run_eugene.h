@@ -28,12 +28,13 @@ inline std::string slurp(const std::filesystem::path& path) {
 
 inline std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
-// `eugene ARGS`, with its output captured under a temporary folder `name`.
-inline Outcome eugene(const std::string& args, const std::string& name) {
+// `eugene ARGS`, with its output captured under a temporary folder `name`;
+// `environment` ("NAME=VALUE ") is set for the command only.
+inline Outcome eugene(const std::string& args, const std::string& name, const std::string& environment = {}) {
   const std::filesystem::path dir = temp_dir("cli_" + name);
   const std::filesystem::path out = dir / "stdout", err = dir / "stderr";
-  const std::string command =
-      (binary_dir() / "eugene").string() + " " + args + " >" + out.string() + " 2>" + err.string();
+  const std::string command = environment + (binary_dir() / "eugene").string() + " " + args + " >" +
+                              out.string() + " 2>" + err.string();
   const int raw = std::system(command.c_str());
   Outcome run;
   run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
