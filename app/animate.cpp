@@ -240,7 +240,7 @@ core::Result<void> move_into_place(const fs::path& staged, const fs::path& dir) 
 }  // namespace
 
 core::Result<int> run_animate(const Argv& argv) {
-  auto args = parse_args(argv, {"-o", "--roadmap", "--search-path", "--format"},
+  auto args = parse_args(argv, {"-o", "--roadmap", "--search-path", "--time-budget", "--format"},
                          {"--quiet", "--json-progress", "--full-roadmap"});
   if (!args) return std::unexpected(args.error());
   const auto output = args->value("-o");

@@ -56,6 +56,9 @@ Commands:
         When the task is impossible DIR holds only report.json saying which
         stage failed and why, and the exit status is 1. Progress goes to
         stderr: --quiet for none, --json-progress for one JSON object a line.
+        --time-budget S replaces the scene's planning time budget [s]: a
+        path is the same whatever the budget, as long as learning ends
+        before it (start and goal connected).
 
   render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME --scene SCENE
          | --eye x,y,z --target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]

@@ -42,7 +42,7 @@ exporters::TopViewContent top_view_content(const SceneJob& job, const pipeline::
 }  // namespace
 
 core::Result<int> run_plan(const Argv& argv) {
-  auto args = parse_args(argv, {"-o", "--png", "--roadmap", "--search-path"},
+  auto args = parse_args(argv, {"-o", "--png", "--roadmap", "--search-path", "--time-budget"},
                          {"--quiet", "--json-progress", "--full-roadmap"});
   if (!args) return std::unexpected(args.error());
   const auto output = args->value("-o");

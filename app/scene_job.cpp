@@ -54,6 +54,12 @@ core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& 
   if (auto dirs = args.value("--search-path")) options.search_path = split_search_path(*dirs);
   auto scene = scenes::load_scene(file, options);
   if (!scene) return std::unexpected(scene.error());
+  if (auto budget = args.value("--time-budget")) {
+    auto seconds = parse_number("--time-budget", *budget);
+    if (!seconds) return std::unexpected(seconds.error());
+    if (!(*seconds > 0)) return core::fail(core::ErrorCode::kUsage, "--time-budget must be positive");
+    scene->planning.time_budget = *seconds;
+  }
   progress.stage("scene", scene->name + ", " + std::to_string(scene->environment.size()) + " bodies, " +
                               std::to_string(scene->actors.size()) + " actor(s)");
   auto cast = pipeline::load_cast(*scene);

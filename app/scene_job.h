@@ -38,8 +38,9 @@ struct SceneJob {
 };
 
 // `scene_arg` is a scene file, or the name of a built-in scene in
-// assets/scenes ("mariachi"); --search-path DIR[:DIR...] and --roadmap FILE
-// come from args.
+// assets/scenes ("mariachi"); --search-path DIR[:DIR...], --roadmap FILE and
+// --time-budget SECONDS (instead of the scene's planning.time_budget) come
+// from args.
 core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& args,
                                       const Progress& progress);
 
