@@ -19,6 +19,7 @@
 #include <assimp/Importer.hpp>
 
 #include "core/files.h"
+#include "tests/exporters/assimp_pose.h"
 #include "tests/exporters/client_support.h"
 
 namespace eugene::exporters {
@@ -47,35 +48,8 @@ double metres_per_unit(const aiScene& scene) {
   return cm_per_unit / 100.0;
 }
 
-const aiNode* find_node(const aiNode* node, const std::string& name) {
-  if (name == node->mName.C_Str()) return node;
-  for (unsigned i = 0; i < node->mNumChildren; ++i)
-    if (const aiNode* found = find_node(node->mChildren[i], name)) return found;
-  return nullptr;
-}
-
-// Every node's world transform [file units, FBX frame] at key `frame` of the
-// first animation; Blender bakes translation, rotation and scale keys.
-std::map<std::string, aiMatrix4x4> posed_nodes(const aiScene& scene, unsigned frame) {
-  std::map<std::string, const aiNodeAnim*> channels;
-  for (unsigned c = 0; c < scene.mAnimations[0]->mNumChannels; ++c)
-    channels[scene.mAnimations[0]->mChannels[c]->mNodeName.C_Str()] = scene.mAnimations[0]->mChannels[c];
-  std::map<std::string, aiMatrix4x4> world;
-  const auto walk = [&](const auto& self, const aiNode* node, const aiMatrix4x4& parent) -> void {
-    aiMatrix4x4 local = node->mTransformation;
-    if (const auto it = channels.find(node->mName.C_Str()); it != channels.end()) {
-      const aiNodeAnim* c = it->second;
-      local = aiMatrix4x4(c->mScalingKeys[std::min(frame, c->mNumScalingKeys - 1)].mValue,
-                          c->mRotationKeys[std::min(frame, c->mNumRotationKeys - 1)].mValue,
-                          c->mPositionKeys[std::min(frame, c->mNumPositionKeys - 1)].mValue);
-    }
-    world[node->mName.C_Str()] = parent * local;
-    for (unsigned i = 0; i < node->mNumChildren; ++i)
-      self(self, node->mChildren[i], world[node->mName.C_Str()]);
-  };
-  walk(walk, scene.mRootNode, aiMatrix4x4());
-  return world;
-}
+using assimp_testing::find_node;
+using assimp_testing::posed_nodes;
 
 // The largest distance [m, Eugene world] between assimp's joint world
 // positions and Eugene's forward kinematics at `frame`.

@@ -22,6 +22,7 @@
 #include "core/files.h"
 #include "mocap/bvh.h"
 #include "mocap/roles.h"
+#include "tests/exporters/assimp_pose.h"
 #include "tests/support/test_paths.h"
 
 namespace eugene::exporters {
@@ -93,34 +94,8 @@ void expect_valid(const fs::path& file) {
   std::printf("validator on %s: %d errors, %d warnings\n", file.filename().c_str(), v.errors, v.warnings);
 }
 
-const aiNode* find_node(const aiNode* node, const std::string& name) {
-  if (name == node->mName.C_Str()) return node;
-  for (unsigned i = 0; i < node->mNumChildren; ++i)
-    if (const aiNode* found = find_node(node->mChildren[i], name)) return found;
-  return nullptr;
-}
-
-// Every node's world transform at key `frame` of the scene's animation [glTF frame].
-std::map<std::string, aiMatrix4x4> posed_nodes(const aiScene& scene, unsigned frame) {
-  std::map<std::string, const aiNodeAnim*> channels;
-  for (unsigned c = 0; c < scene.mAnimations[0]->mNumChannels; ++c)
-    channels[scene.mAnimations[0]->mChannels[c]->mNodeName.C_Str()] = scene.mAnimations[0]->mChannels[c];
-  std::map<std::string, aiMatrix4x4> world;
-  const auto walk = [&](const auto& self, const aiNode* node, const aiMatrix4x4& parent) -> void {
-    aiMatrix4x4 local = node->mTransformation;
-    if (const auto it = channels.find(node->mName.C_Str()); it != channels.end()) {
-      const aiNodeAnim* c = it->second;
-      const aiVector3D t = c->mPositionKeys[std::min(frame, c->mNumPositionKeys - 1)].mValue;
-      const aiQuaternion q = c->mRotationKeys[std::min(frame, c->mNumRotationKeys - 1)].mValue;
-      local = aiMatrix4x4(aiVector3D(1, 1, 1), q, t);
-    }
-    world[node->mName.C_Str()] = parent * local;
-    for (unsigned i = 0; i < node->mNumChildren; ++i)
-      self(self, node->mChildren[i], world[node->mName.C_Str()]);
-  };
-  walk(walk, scene.mRootNode, aiMatrix4x4());
-  return world;
-}
+using assimp_testing::find_node;
+using assimp_testing::posed_nodes;
 
 // The largest distance [m, Eugene world] between the re-imported actor's
 // skinned vertices and Eugene's own (forward kinematics + linear blend
