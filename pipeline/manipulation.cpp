@@ -19,14 +19,15 @@ core::Mat3 grasp_to_hand(const retarget::SkeletonArm& arm) {
   return columns;
 }
 
-core::Transform hand_target(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
-                            const mocap::Pose& pose, const core::Transform& palm_world) {
+namespace {
+
+// The IK target [chain frame] for a palm frame [world], the chain frame [world] given.
+core::Transform target_in_chain(const retarget::SkeletonArm& arm, const core::Transform& chain_world,
+                                const core::Transform& palm_world) {
   core::Transform wrist_world = palm_world;
   wrist_world.linear() = palm_world.linear() * grasp_to_hand(arm).transpose();
-  return retarget::chain_frame(arm, skeleton, pose).inverse() * wrist_world;
+  return chain_world.inverse() * wrist_world;
 }
-
-namespace {
 
 constexpr double kSwivelReturn = 0.02;  // [rad per frame]
 
@@ -40,12 +41,9 @@ bool reached(retarget::ArmIkStatus status) {
   return status != retarget::ArmIkStatus::kTooFar && status != retarget::ArmIkStatus::kTooClose;
 }
 
-}  // namespace
-
-GraspResult solve_grasp(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
-                        const core::Transform& palm_world, double preferred_swivel, mocap::Pose& pose,
-                        bool exact) {
-  const core::Transform target = hand_target(arm, skeleton, pose, palm_world);
+GraspResult solve_target(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
+                         const core::Transform& palm_world, const core::Transform& target,
+                         double preferred_swivel, mocap::Pose& pose, bool exact) {
   retarget::ArmIkSolution solution = solve(arm.chain, target, preferred_swivel, exact);
   GraspResult result;
   result.status = solution.status;
@@ -73,18 +71,33 @@ GraspResult solve_grasp(const retarget::SkeletonArm& arm, const mocap::Skeleton&
   return result;
 }
 
+}  // namespace
+
+core::Transform hand_target(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
+                            const mocap::Pose& pose, const core::Transform& palm_world) {
+  return target_in_chain(arm, retarget::chain_frame(arm, skeleton, pose), palm_world);
+}
+
+GraspResult solve_grasp(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
+                        const core::Transform& palm_world, double preferred_swivel, mocap::Pose& pose,
+                        bool exact) {
+  return solve_target(arm, skeleton, palm_world, hand_target(arm, skeleton, pose, palm_world),
+                      preferred_swivel, pose, exact);
+}
+
 GraspResult follow_grasp(const retarget::SkeletonArm& arm, const mocap::Skeleton& skeleton,
                          const core::Transform& palm_world, const core::Vec3& previous_elbow,
                          mocap::Pose& pose) {
-  const core::Transform target = hand_target(arm, skeleton, pose, palm_world);
+  const core::Transform chain_world = retarget::chain_frame(arm, skeleton, pose);
+  const core::Transform target = target_in_chain(arm, chain_world, palm_world);
   const core::Vec3 wrist = target * (-arm.chain.hand);
-  const core::Vec3 elbow = retarget::chain_frame(arm, skeleton, pose).inverse() * previous_elbow;
+  const core::Vec3 elbow = chain_world.inverse() * previous_elbow;
   // Continuity first, then a slow return toward elbow-down (swivel 0), the
   // tucked elbow people carry with, so a swivel that tuning or a turn pushed
   // outward does not stay there.
   const double previous = retarget::swivel_of(arm.chain, elbow, wrist);
   const double toward_down = std::clamp(-previous, -kSwivelReturn, kSwivelReturn);
-  return solve_grasp(arm, skeleton, palm_world, previous + toward_down, pose);
+  return solve_target(arm, skeleton, palm_world, target, previous + toward_down, pose, false);
 }
 
 }  // namespace eugene::pipeline

@@ -89,8 +89,7 @@ std::optional<std::string> ResidualChecker::collision(const Animation& animation
   return std::nullopt;
 }
 
-bool ResidualChecker::object_valid(const Animation&, const TimedPath& timed, int frame,
-                                   const Transform& pose) {
+bool ResidualChecker::object_valid(const TimedPath& timed, int frame, const Transform& pose) {
   Configuration q = timed.frames[frame];
   q.object_position = pose.translation();
   q.object_rotation = Quat(pose.linear()).normalized();
@@ -443,7 +442,7 @@ class Tuner {
         pose.linear() = Eigen::AngleAxisd(w * o.yaw, Vec3::UnitZ()).toRotationMatrix() * pose.linear();
         animation_.object[f] = pose;
         resolve_all(f);
-        return checker_.object_valid(animation_, timed_, f, pose);
+        return checker_.object_valid(timed_, f, pose);
       };
     };
     for (const Offset& o : offsets) {

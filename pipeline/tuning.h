@@ -73,10 +73,9 @@ class ResidualChecker {
   // nullopt) of actor `actor` touches at frame `frame`, or nullopt.
   std::optional<std::string> collision(const Animation& animation, int actor, int frame,
                                        std::optional<BodyChain> chain = std::nullopt);
-  // Whether the object at `pose` [world] touches the environment, and whether
-  // every grasp lies in its carrier's reach with the actors where frame `frame` has them.
-  bool object_valid(const Animation& animation, const TimedPath& timed, int frame,
-                    const core::Transform& pose);
+  // True when the object at `pose` [world] touches nothing and every grasp
+  // lies in its carrier's reach, the actors being where frame `frame` has them.
+  bool object_valid(const TimedPath& timed, int frame, const core::Transform& pose);
   const BodyModel& body(int actor) const;
 
  private:
