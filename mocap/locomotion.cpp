@@ -143,7 +143,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
   BlendedSample blend;
   blend.resize(joints);
   WorldPose world;
-  FootLocker locker(library, settings.release_frames);
+  FootLocker locker(library, settings.release_frames, trajectory.fps);
   const std::vector<Quat>& standing = library.standing_rotations();
   double phase = settings.start_phase - std::floor(settings.start_phase);
 

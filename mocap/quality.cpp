@@ -74,6 +74,16 @@ FootSkate foot_skate(const Clip& clip, const JointRoles& roles, const ContactFla
   return foot_skate(clip, roles, planted, thresholds);
 }
 
+JointContacts detect_contacts(const Clip& clip, const JointRoles& roles,
+                              const ContactThresholds& thresholds) {
+  const auto positions = all_joint_positions(clip);
+  const auto flags = [&](int joint) {
+    return joint < 0 ? ContactFlags{} : detect_planted(positions, joint, clip.fps, thresholds);
+  };
+  return {flags(roles.left_leg.ankle), flags(roles.left_leg.toe), flags(roles.right_leg.ankle),
+          flags(roles.right_leg.toe)};
+}
+
 FootSkate foot_skate(const Clip& clip, const JointRoles& roles, const JointContacts& planted,
                      const ContactThresholds& thresholds) {
   const auto positions = all_joint_positions(clip);

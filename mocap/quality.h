@@ -39,6 +39,12 @@ struct JointContacts {
   ContactFlags left_heel, left_toe, right_heel, right_toe;
 };
 
+// The DESIGN §5 contacts of a clip per foot joint: low (within the height
+// threshold of the joint's planted height) and slow. Detect them on the motion
+// before foot locking and measure the locked motion's skate with them.
+JointContacts detect_contacts(const Clip& clip, const JointRoles& roles,
+                              const ContactThresholds& thresholds = {});
+
 // Foot skate with planted flags per joint (ankle = heel, toe).
 FootSkate foot_skate(const Clip& clip, const JointRoles& roles, const JointContacts& planted,
                      const ContactThresholds& thresholds = {});

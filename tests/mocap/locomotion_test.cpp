@@ -45,11 +45,10 @@ Trajectory constant_velocity(double v, double omega, double seconds, double fps 
   return t;
 }
 
-// Largest frame-to-frame local rotation change over the library's source clips.
-double source_max_joint_step() {
+// Largest frame-to-frame local rotation change over a library's source clips.
+double source_max_joint_step(const std::filesystem::path& library_dir) {
   double step = 0.0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(testing::shared_dir() / "mocap" / "bandai-namco-2")) {
+  for (const auto& entry : std::filesystem::directory_iterator(library_dir)) {
     if (entry.path().extension() != ".bvh") continue;
     auto bvh = read_bvh(entry.path());
     if (bvh) step = std::max(step, continuity(bvh->clip).max_joint_step_rad);
@@ -143,65 +142,98 @@ struct Scenario {
   const char* spec;
 };
 
-class Figures : public ::testing::TestWithParam<Scenario> {};
+const MotionLibrary& own_library() {
+  static const auto library = MotionLibrary::load(testing::source_dir() / "assets" / "motion");
+  EXPECT_TRUE(library) << library.error().what();
+  return *library;
+}
+
+enum class Library { kBandai, kOwn };
+
+class Figures : public ::testing::TestWithParam<std::tuple<Library, Scenario>> {};
 
 TEST_P(Figures, MeetTheDesignQualityFigures) {
-  EUGENE_REQUIRE_SHARED();
-  const MotionLibrary& library = bandai();
-  const Trajectory trajectory = path(GetParam().spec);
+  const auto& [which, scenario] = GetParam();
+  if (which == Library::kBandai) EUGENE_REQUIRE_SHARED();
+  const MotionLibrary& library = which == Library::kBandai ? bandai() : own_library();
+  const Trajectory trajectory = path(scenario.spec);
   auto result = animate_locomotion(trajectory, library);
   ASSERT_TRUE(result) << result.error().what();
   const Clip& clip = result->clip;
   ASSERT_EQ(clip.frame_count(), trajectory.frame_count());
   const FootSkate foot = foot_skate(clip, library.roles(), result->left_contact, result->right_contact);
   const JointSkate skate = per_joint_skate(*result, library.roles());
+  // The DESIGN §5 contacts: low and slow joints of the motion before locking.
+  LocomotionSettings unlocked_settings;
+  unlocked_settings.foot_locking = false;
+  auto unlocked = animate_locomotion(trajectory, library, unlocked_settings);
+  ASSERT_TRUE(unlocked) << unlocked.error().what();
+  const FootSkate design_skate =
+      foot_skate(clip, library.roles(), detect_contacts(unlocked->clip, library.roles()));
   const PathError path_err = path_error(clip, library.roles(), trajectory);
   const Continuity cont = continuity(clip);
   const ContactHeight height =
       contact_height(clip, library.roles(), result->left_contact, result->right_contact,
                      library.ankle_rest_height(), library.toe_rest_height());
-  static const double source_step = source_max_joint_step();
+  const double source_step =
+      source_max_joint_step(which == Library::kBandai ? testing::shared_dir() / "mocap" / "bandai-namco-2"
+                                                      : testing::source_dir() / "assets" / "motion");
   const LocomotionReport& r = result->report;
   std::printf(
-      "%-10s skate mean %.2f max %.2f mm/frame (per foot %.2f %.2f) | path rms %.2f max %.2f cm, heading "
+      "%-10s skate mean %.2f max %.2f mm/frame (DESIGN contacts %.2f %.2f, per foot %.2f %.2f) | path rms "
+      "%.2f max %.2f cm, heading "
       "%.2f deg | step %.3f rad "
       "(source %.3f) | contact height %.1f mm | outside %d clamped %d rate %.2f..%.2f rest %d reach-clamped "
       "%d "
       "max corr %.1f mm\n",
-      GetParam().name, skate.mean_mm, skate.max_mm, foot.mean_mm, foot.max_mm, path_err.rms_cm,
-      path_err.max_cm, path_err.max_heading_deg, cont.max_joint_step_rad, source_step,
-      1000 * height.max_abs_error_m, r.outside_hull_frames, r.play_rate_clamped_frames, r.min_play_rate,
-      r.max_play_rate, r.rest_frames, r.foot_lock.reach_clamped, 1000 * r.foot_lock.max_correction);
-  // DESIGN §5 targets met on this library.
+      scenario.name, skate.mean_mm, skate.max_mm, design_skate.mean_mm, design_skate.max_mm, foot.mean_mm,
+      foot.max_mm, path_err.rms_cm, path_err.max_cm, path_err.max_heading_deg, cont.max_joint_step_rad,
+      source_step, 1000 * height.max_abs_error_m, r.outside_hull_frames, r.play_rate_clamped_frames,
+      r.min_play_rate, r.max_play_rate, r.rest_frames, r.foot_lock.reach_clamped,
+      1000 * r.foot_lock.max_correction);
+  // DESIGN §5 targets. Skate is measured twice: on the joints while pinned
+  // (the contacts the motion was built with, the report's figure) and on the
+  // DESIGN §5 contacts detected on the motion before locking, which also
+  // count a heel peeling off (up to 3 cm high, slow) while the toe carries
+  // the foot, and the last frames of a toe-off.
   EXPECT_LE(skate.mean_mm, 1.0);
+  EXPECT_LE(skate.max_mm, 5.0);
   EXPECT_LE(path_err.rms_cm, 2.0);
   EXPECT_LE(path_err.max_cm, 5.0);
+  EXPECT_LE(path_err.max_heading_deg, 3.0);
   EXPECT_LE(cont.max_joint_step_rad, 3.0 * source_step);
-  // Targets not met yet, held at today's level so they cannot get worse:
-  // skate max (target 5 mm/frame; the ankle drifts while the toe carries a
-  // flattening foot), contact height (target 15 mm; mirrored and unmirrored
-  // cycles' local foot rotations blend to a foot pitched a few degrees toe
-  // down), heading (target 3 deg; the 1 s window of path_error is truncated
-  // at the trajectory's ends, where it averages half a step of pelvis yaw —
-  // inside, the error is under 1 deg).
-  EXPECT_LE(skate.max_mm, 8.0);
-  EXPECT_LE(height.max_abs_error_m, 0.025);
-  EXPECT_LE(path_err.max_heading_deg, 6.0);
+  // Not met everywhere yet, held at today's level so they cannot get worse:
+  // the DESIGN-contact skate (targets 1 mean, 5 max mm/frame; met on the
+  // mean with the Bandai Namco library: a peeling heel turns about the
+  // pinned toe faster than the blended heel moved, and the project's
+  // library releases toes while the blend still has them low and slow), and
+  // contact height (target 15 mm; met with the project's library and on
+  // five of the nine Bandai Namco paths: a heel striking ahead of a straight
+  // leg on arcs stays up to 18 mm above the floor).
+  EXPECT_LE(design_skate.mean_mm, 3.0);
+  EXPECT_LE(design_skate.max_mm, 12.5);
+  EXPECT_LE(height.max_abs_error_m, 0.019);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Paths, Figures,
-    ::testing::Values(Scenario{"straight08", "speed 0.8\nstraight 8\n"},
-                      Scenario{"straight12", "speed 1.2\nstraight 10\n"},
-                      Scenario{"straight15", "speed 1.5\nstraight 10\n"},
-                      Scenario{"arcL15", "speed 1.0\nstraight 1\narc 1.5 180\nstraight 1\n"},
-                      Scenario{"arcR15", "speed 1.0\nstraight 1\narc 1.5 -180\nstraight 1\n"},
-                      Scenario{"arcL4", "speed 1.0\nstraight 1\narc 4 90\nstraight 1\n"},
-                      Scenario{"arcR4", "speed 1.0\nstraight 1\narc 4 -90\nstraight 1\n"},
-                      Scenario{"scurve", "speed 1.0\nstraight 1\nscurve 8 2\nstraight 1\n"},
-                      Scenario{"startstop",
-                               "speed 1.2\naccel 0.8\nfrom_rest\nto_rest\nhold 1\nstraight 8\nhold 1\n"}),
-    [](const ::testing::TestParamInfo<Scenario>& param_info) { return std::string(param_info.param.name); });
+const Scenario kPaths[] = {
+    {"straight08", "speed 0.8\nstraight 8\n"},
+    {"straight12", "speed 1.2\nstraight 10\n"},
+    {"straight15", "speed 1.5\nstraight 10\n"},
+    {"arcL15", "speed 1.0\nstraight 1\narc 1.5 180\nstraight 1\n"},
+    {"arcR15", "speed 1.0\nstraight 1\narc 1.5 -180\nstraight 1\n"},
+    {"arcL4", "speed 1.0\nstraight 1\narc 4 90\nstraight 1\n"},
+    {"arcR4", "speed 1.0\nstraight 1\narc 4 -90\nstraight 1\n"},
+    {"scurve", "speed 1.0\nstraight 1\nscurve 8 2\nstraight 1\n"},
+    {"startstop", "speed 1.2\naccel 0.8\nfrom_rest\nto_rest\nhold 1\nstraight 8\nhold 1\n"}};
+
+INSTANTIATE_TEST_SUITE_P(Paths, Figures,
+                         ::testing::Combine(::testing::Values(Library::kBandai, Library::kOwn),
+                                            ::testing::ValuesIn(kPaths)),
+                         [](const ::testing::TestParamInfo<std::tuple<Library, Scenario>>& param) {
+                           const char* library =
+                               std::get<0>(param.param) == Library::kBandai ? "bandai" : "own";
+                           return std::string(library) + "_" + std::get<1>(param.param).name;
+                         });
 
 }  // namespace
 }  // namespace eugene::mocap
