@@ -208,8 +208,8 @@ TEST_P(Figures, MeetTheDesignQualityFigures) {
   // pinned toe faster than the blended heel moved, and the project's
   // library releases toes while the blend still has them low and slow), and
   // contact height (target 15 mm; met with the project's library and on
-  // five of the nine Bandai Namco paths: a heel striking ahead of a straight
-  // leg on arcs stays up to 18 mm above the floor).
+  // six of the nine Bandai Namco paths; on two arcs and the S-curve a few
+  // planted frames stay up to 18 mm above the floor, cause not isolated yet).
   EXPECT_LE(design_skate.mean_mm, 3.0);
   EXPECT_LE(design_skate.max_mm, 12.5);
   EXPECT_LE(height.max_abs_error_m, 0.019);
