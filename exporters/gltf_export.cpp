@@ -300,7 +300,13 @@ std::unique_ptr<aiScene> build(const ExportScene& scene) {
     std::vector<std::vector<aiNode*>> children(skeleton.joints.size());
     for (int j = 0; j < skeleton.size(); ++j) {
       const std::string node = actor.name + ":" + skeleton.joints[j].name;
-      joints.push_back(make_node(node, matrix(local_transform(frames.front(), j))));
+      // The node's own transform is the bind pose, the skeleton the body was
+      // fitted in: importers that build a rest pose from the nodes (Blender)
+      // then keep the mesh where it was bound. The animation overrides it.
+      const int parent = skeleton.joints[j].parent;
+      const Transform& bound = actor.mesh.bind_pose[j];
+      joints.push_back(
+          make_node(node, matrix(parent < 0 ? bound : actor.mesh.bind_pose[parent].inverse() * bound)));
       std::vector<Transform> track;
       track.reserve(frames.size());
       for (const mocap::Pose& pose : frames) track.push_back(local_transform(pose, j));

@@ -19,9 +19,13 @@
 // "environment" with one child per body, named after it. All names must be
 // unique. Metadata go to asset.extras as {"generator", "seed", "scene_hash"}.
 //
-// assimp 5.2 writes one glTF skin for all skinned meshes (every actor's joints
-// in one list, each body indexing its own) and puts the skinned mesh nodes
-// under the root, which the validator reports as a warning
+// Skins: one per actor ("<actor>:body", that actor's joints only), so that
+// importers make one armature per actor (assimp 5.2 writes one skin for all:
+// gltf_files splits it). The joint nodes' own transforms are the bind pose
+// the body was fitted in (BodyMesh::bind_pose), which importers that build
+// the rest pose from nodes (Blender) need to keep the mesh in place; the
+// animation starts at frame 0 regardless. The skinned mesh nodes sit under
+// the root, which the validator reports as a warning
 // (NODE_SKINNED_MESH_NON_ROOT): harmless, every node above them is identity.
 
 #include <cstdint>

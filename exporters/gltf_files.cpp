@@ -1,6 +1,7 @@
 #include "exporters/gltf_files.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <set>
 #include <string>
@@ -42,6 +43,84 @@ void mark_vertex_views(Json& gltf) {
         Json& view = gltf["bufferViews"][accessor.value("bufferView", std::size_t{0})];
         if (!view.contains("target")) view["target"] = kArrayBuffer;
       }
+}
+
+// assimp 5.2 writes one skin for every skinned mesh, so importers (Blender)
+// make one armature of all actors. Each "<actor>:body" node gets a skin of
+// its own actor's joints (assimp lists them contiguously, actor by actor),
+// with its slice of the inverse bind matrices and its JOINTS_0 indices
+// shifted into it (`buffer` is the binary buffer the accessors point into).
+core::Result<void> split_skins(Json& gltf, std::string& buffer, const std::string& out) {
+  if (!gltf.contains("skins") || gltf["skins"].size() != 1) return {};
+  const auto bad = [&](const std::string& why) {
+    return core::fail(core::ErrorCode::kInternal, "cannot give each actor its skin: " + why, out);
+  };
+  const Json merged = gltf["skins"][0];
+  const std::vector<std::size_t> all = merged["joints"].get<std::vector<std::size_t>>();
+  const Json ibm = gltf["accessors"][merged["inverseBindMatrices"].get<std::size_t>()];
+  Json& nodes = gltf["nodes"];
+  Json skins = Json::array();
+  for (Json& node : nodes) {
+    if (!node.contains("skin")) continue;
+    const std::string name = node.value("name", "");
+    const std::string suffix = ":body";
+    if (name.size() <= suffix.size() || !name.ends_with(suffix)) return bad("skinned node '" + name + "'");
+    const std::string prefix = name.substr(0, name.size() - suffix.size()) + ":";
+    std::size_t first = all.size(), last = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (!nodes[all[i]].value("name", "").starts_with(prefix)) continue;
+      first = std::min(first, i);
+      last = i;
+    }
+    if (first > last) return bad("no joints for '" + name + "'");
+    Json skin = {{"name", name}, {"joints", Json::array()}};
+    for (std::size_t i = first; i <= last; ++i) {
+      if (!nodes[all[i]].value("name", "").starts_with(prefix))
+        return bad("joints of '" + name + "' interleaved");
+      skin["joints"].push_back(all[i]);
+    }
+    constexpr std::size_t kMatrixBytes = 64;
+    const Json slice = {{"bufferView", ibm["bufferView"]},
+                        {"byteOffset", ibm.value("byteOffset", std::size_t{0}) + first * kMatrixBytes},
+                        {"componentType", ibm["componentType"]},
+                        {"count", last - first + 1},
+                        {"type", "MAT4"}};
+    // The first skin takes over the merged accessor, so none is left unused.
+    if (skins.empty()) {
+      gltf["accessors"][merged["inverseBindMatrices"].get<std::size_t>()] = slice;
+      skin["inverseBindMatrices"] = merged["inverseBindMatrices"];
+    } else {
+      gltf["accessors"].push_back(slice);
+      skin["inverseBindMatrices"] = gltf["accessors"].size() - 1;
+    }
+    // Indices of zero weights carry no meaning: they become 0.
+    for (const Json& primitive : gltf["meshes"][node["mesh"].get<std::size_t>()]["primitives"]) {
+      Json& joints = gltf["accessors"][primitive["attributes"]["JOINTS_0"].get<std::size_t>()];
+      const Json& view = gltf["bufferViews"][joints["bufferView"].get<std::size_t>()];
+      const int type = joints["componentType"];
+      const std::size_t size = type == 5121 ? 1 : type == 5123 ? 2 : 0;
+      if (size == 0 || view.contains("byteStride") || joints["type"] != "VEC4") return bad("JOINTS_0 layout");
+      const std::size_t begin =
+          view.value("byteOffset", std::size_t{0}) + joints.value("byteOffset", std::size_t{0});
+      const std::size_t count = 4 * joints["count"].get<std::size_t>();
+      if (begin + count * size > buffer.size()) return bad("JOINTS_0 outside the buffer");
+      std::array<std::uint16_t, 4> lowest{0xffff, 0xffff, 0xffff, 0xffff}, highest{};
+      for (std::size_t k = 0; k < count; ++k) {
+        std::uint16_t index = 0;  // little-endian, as the file
+        std::memcpy(&index, buffer.data() + begin + k * size, size);
+        index = index >= first && index <= last ? static_cast<std::uint16_t>(index - first) : 0;
+        std::memcpy(buffer.data() + begin + k * size, &index, size);
+        lowest[k % 4] = std::min(lowest[k % 4], index);
+        highest[k % 4] = std::max(highest[k % 4], index);
+      }
+      if (joints.contains("min")) joints["min"] = lowest;
+      if (joints.contains("max")) joints["max"] = highest;
+    }
+    node["skin"] = skins.size();
+    skins.push_back(skin);
+  }
+  gltf["skins"] = skins;
+  return {};
 }
 
 // The metadata, and no declared extension that nothing uses: assimp 5.2
@@ -109,6 +188,7 @@ core::Result<std::string> patch_glb(std::string_view glb, const GltfMetadata& me
     bin = glb.substr(at + 8);
     clear_unused(bin, gltf);
   }
+  if (auto split = split_skins(gltf, bin, out); !split) return std::unexpected(split.error());
   finish_json(gltf, metadata);
   std::string json = gltf.dump();
   json.append((4 - json.size() % 4) % 4, ' ');  // chunks are 4-byte aligned, JSON padded with spaces
@@ -148,6 +228,7 @@ core::Result<void> write_gltf_files(std::string_view main, const std::string* bu
     gltf["buffers"][0]["uri"] = bin.filename().string();
     std::string bytes = *buffer;
     clear_unused(bytes, gltf);
+    if (auto split = split_skins(gltf, bytes, shown); !split) return split;
     if (auto written = core::write_file_atomic(bin, bytes); !written) return written;
   }
   auto written = core::write_file_atomic(out, gltf.dump(1));

@@ -1,7 +1,7 @@
 #pragma once
 // What assimp 5.2's glTF2 writer leaves undone, for gltf_export.cpp: the
-// metadata in asset.extras, no extension declared that nothing uses, no
-// uninitialised bytes in the buffer, and atomic files.
+// metadata in asset.extras, a skin per actor, no extension declared that
+// nothing uses, no uninitialised bytes in the buffer, and atomic files.
 
 #include <cstdint>
 #include <filesystem>

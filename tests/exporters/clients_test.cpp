@@ -27,6 +27,18 @@ using core::Vec3;
 // viewer can tell apart.
 constexpr double kTolerance = 1e-3;  // [m]
 
+// The largest difference [m] between the box of Blender's unposed mesh and
+// the box of Eugene's body in its bind pose.
+double bounds_error(const nlohmann::json& bounds, const BodyMesh& mesh) {
+  Vec3 low = mesh.positions.front(), high = low;
+  for (const Vec3& p : mesh.positions) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  return std::max((client_testing::vec3(bounds.at(0)) - low).cwiseAbs().maxCoeff(),
+                  (client_testing::vec3(bounds.at(1)) - high).cwiseAbs().maxCoeff());
+}
+
 TEST(Clients, BlenderImportsTheGlbWithEugenesSkeletonTimingAndPoses) {
   const fs::path dir = testing::temp_dir("clients-blender");
   const Walker w = client_testing::write_walker(dir);
@@ -46,6 +58,8 @@ TEST(Clients, BlenderImportsTheGlbWithEugenesSkeletonTimingAndPoses) {
   ASSERT_EQ(report["skins"].size(), 1u);
   EXPECT_EQ(report["skins"][0]["name"], std::string(kActor) + ":body");
   EXPECT_EQ(report["skins"][0]["groups"], w.clip.skeleton.size());
+  // The unposed body stays where it was bound (the nodes carry the bind pose).
+  EXPECT_LT(bounds_error(report["skins"][0]["rest_bounds"], w.mesh), kTolerance);
 
   const int hand = w.roles.left_arm.wrist;
   const std::array frames{0, w.middle(), w.last()};
@@ -58,6 +72,49 @@ TEST(Clients, BlenderImportsTheGlbWithEugenesSkeletonTimingAndPoses) {
   const double worst = client_testing::blender_head_error(report, w);
   EXPECT_LT(worst, kTolerance);
   std::printf("Blender GLB: largest bone head error over all joints %.3g m\n", worst);
+}
+
+TEST(Clients, BlenderMakesAnArmaturePerActor) {
+  const fs::path dir = testing::temp_dir("clients-blender-pair");
+  const Walker w = client_testing::write_walker(dir);
+  ASSERT_FALSE(w.glb.empty());
+  // The same walk twice, the second 1.2 m to the left.
+  mocap::Clip shifted = w.clip;
+  for (mocap::Pose& pose : shifted.frames) pose.translations[0] += Vec3(0.0, 1.2, 0.0);
+  ExportScene scene;
+  scene.name = "pair";
+  scene.fps = w.clip.fps;
+  scene.actors.push_back({"alice", &w.clip.skeleton, &w.clip, w.mesh});
+  scene.actors.push_back({"bob", &w.clip.skeleton, &shifted, w.mesh});
+  const fs::path glb = dir / "pair.glb";
+  const auto written = write_gltf(scene, glb, GltfFormat::kGlb);
+  ASSERT_TRUE(written.has_value()) << written.error().what();
+  const nlohmann::json report = client_testing::blender_inspect(glb, w);
+  ASSERT_TRUE(report.is_object());
+
+  ASSERT_EQ(report["armatures"].size(), 2u);
+  ASSERT_EQ(report["skins"].size(), 2u);
+  const int hand = w.roles.left_arm.wrist;
+  for (int a = 0; a < 2; ++a) {
+    const std::string actor = a == 0 ? "alice" : "bob";
+    SCOPED_TRACE(actor);
+    EXPECT_EQ(report["armatures"][a]["name"], actor);
+    std::set<std::string> bones, joints;
+    for (const auto& bone : report["armatures"][a]["bones"]) bones.insert(bone.get<std::string>());
+    for (const mocap::Joint& joint : w.clip.skeleton.joints) joints.insert(actor + ":" + joint.name);
+    EXPECT_EQ(bones, joints);
+    EXPECT_EQ(report["skins"][a]["name"], actor + ":body");
+    EXPECT_LT(bounds_error(report["skins"][a]["rest_bounds"], w.mesh), kTolerance);
+    const mocap::Clip& clip = a == 0 ? w.clip : shifted;
+    const std::array frames{0, w.middle(), w.last()};
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      const Vec3 eugene =
+          mocap::forward_kinematics(clip.skeleton, clip.frames[frames[f]])[hand].translation();
+      const Vec3 blender =
+          client_testing::vec3(report["heads"][actor + ":" + w.clip.skeleton.joints[hand].name][f]);
+      EXPECT_LT((blender - eugene).norm(), kTolerance) << "frame " << frames[f];
+    }
+  }
 }
 
 TEST(Clients, ThreeJsPosesTheGlbLikeEugene) {

@@ -175,11 +175,21 @@ void check_round_trip(const Loaded& loaded, const std::string& label) {
   const aiScene* back = import(importer, out);
   ASSERT_NE(back, nullptr);
   const mocap::Skeleton& skeleton = loaded.clip.skeleton;
-  for (const mocap::Joint& joint : skeleton.joints) {
+  for (int j = 0; j < skeleton.size(); ++j) {
+    const mocap::Joint& joint = skeleton.joints[j];
     const aiNode* node = find_node(back->mRootNode, "walker:" + joint.name);
     ASSERT_NE(node, nullptr) << joint.name;
     const std::string parent = joint.parent < 0 ? "walker" : "walker:" + skeleton.joints[joint.parent].name;
     EXPECT_EQ(parent, node->mParent->mName.C_Str());
+    // The nodes' own transforms are the bind pose, where importers that
+    // build a rest pose from them (Blender) keep the body.
+    aiMatrix4x4 world = node->mTransformation;
+    for (const aiNode* above = node->mParent; above != nullptr; above = above->mParent)
+      world = above->mTransformation * world;
+    const Vec3 origin = to_eugene(world * aiVector3D(0, 0, 0));
+    const Vec3 x_axis = to_eugene(world * aiVector3D(1, 0, 0)) - origin;
+    EXPECT_LT((origin - loaded.mesh.bind_pose[j].translation()).norm(), 1e-5) << joint.name;
+    EXPECT_LT((x_axis - loaded.mesh.bind_pose[j].linear().col(0)).norm(), 1e-5) << joint.name;
   }
   ASSERT_EQ(back->mNumAnimations, 1u);
   const aiAnimation* animation = back->mAnimations[0];
@@ -280,6 +290,24 @@ TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
     EXPECT_EQ(json["asset"]["extras"]["generator"], "eugene test");
     EXPECT_EQ(json["asset"]["extras"]["seed"], 42);
     EXPECT_EQ(json["asset"]["extras"]["scene_hash"], "0123abcd");
+
+    // A skin per actor, of that actor's joints only, so that importers make
+    // one armature per actor.
+    ASSERT_EQ(json["skins"].size(), 2u);
+    std::set<std::size_t> skins_used;
+    for (const nlohmann::json& node : json["nodes"]) {
+      if (!node.contains("skin")) continue;
+      const std::string body = node["name"];
+      const std::string actor = body.substr(0, body.find(':'));
+      const nlohmann::json& skin = json["skins"][node["skin"].get<std::size_t>()];
+      skins_used.insert(node["skin"].get<std::size_t>());
+      EXPECT_EQ(skin["joints"].size(), crowd.walk.clip.skeleton.joints.size()) << body;
+      for (const nlohmann::json& joint : skin["joints"])
+        EXPECT_TRUE(
+            json["nodes"][joint.get<std::size_t>()]["name"].get<std::string>().starts_with(actor + ":"))
+            << body;
+    }
+    EXPECT_EQ(skins_used.size(), 2u);
 
     Assimp::Importer importer;
     const aiScene* back = import(importer, out);

@@ -8,9 +8,10 @@
 # not know where each importer starts its timeline. Prints
 #   inspect_animation: {"fps", "frame_range": [first, last], "frames": [...],
 #     "armatures": [{"name", "bones": [...]}],
-#     "skins": [{"name", "vertices", "groups"}],
+#     "skins": [{"name", "vertices", "groups", "rest_bounds": [[min x, y, z], [max x, y, z]]}],
 #     "heads": {BONE: [[x, y, z] per frame]}}
-# heads are posed bone heads [m, Blender world: Z up, as Eugene's].
+# heads are posed bone heads [m, Blender world: Z up, as Eugene's]; rest_bounds
+# the box of the skinned mesh before posing, in the same frame.
 import json
 import sys
 
@@ -47,6 +48,11 @@ def main(argv):
         (o for o in scene.objects if o.type == "MESH" and any(m.type == "ARMATURE" for m in o.modifiers)),
         key=lambda o: o.name,
     )
+    # The unposed mesh where the importer put it [m, world]: the body as bound.
+    rest_bounds = {}
+    for s in skins:
+        points = numpy.array([list(s.matrix_world @ v.co) for v in s.data.vertices])
+        rest_bounds[s.name] = [points.min(axis=0).tolist(), points.max(axis=0).tolist()]
     heads = {}
     for frame in frames:
         scene.frame_set(int(frame), subframe=frame - int(frame))
@@ -60,7 +66,15 @@ def main(argv):
         "frame_range": [first, last],
         "frames": frames,
         "armatures": [{"name": a.name, "bones": [b.name for b in a.data.bones]} for a in armatures],
-        "skins": [{"name": s.name, "vertices": len(s.data.vertices), "groups": len(s.vertex_groups)} for s in skins],
+        "skins": [
+            {
+                "name": s.name,
+                "vertices": len(s.data.vertices),
+                "groups": len(s.vertex_groups),
+                "rest_bounds": rest_bounds[s.name],
+            }
+            for s in skins
+        ],
         "heads": heads,
     }
     print("inspect_animation: " + json.dumps(report))
