@@ -131,6 +131,7 @@ core::Result<void> write_scene_glb(const fs::path& file, const SceneJob& job,
   scene.scene_hash = job.scene_hash;
   scene.seed = job.scene.seed;
   scene.environment = job.scene.environment;
+  scene.cameras = job.scene.cameras;
   for (std::size_t a = 0; a < run.animation.actors.size(); ++a) {
     const mocap::Clip& clip = run.animation.actors[a].clip;
     const mocap::JointRoles& roles = job.cast.actors[a].library->roles();

@@ -62,14 +62,15 @@ Commands:
         path is the same whatever the budget, as long as learning ends
         before it (start and goal connected).
 
-  render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME --scene SCENE
+  render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME [--scene SCENE]
          | --eye x,y,z --target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]
         Frames of an exported scene (INPUT: a .glb/.gltf, or an animate DIR
         holding scene.glb) drawn offscreen with OpenGL over EGL (Mesa llvmpipe
         without a GPU) as DIR/frame_0000.png ...; LIST is frames and ranges,
-        e.g. 0,10,20-30. The camera is a scene file's named camera, the given
-        eye and target [m, world, Z up], or (default, --camera auto) framed
-        around everything drawn. --video also writes an MP4 (mp4v) through
+        e.g. 0,10,20-30. The camera is a named one of the input (animate
+        writes the scene's cameras into scene.glb) or, with --scene, of that
+        scene file, the given eye and target [m, world, Z up], or (default,
+        --camera auto) framed around everything drawn. --video also writes an MP4 (mp4v) through
         OpenCV. The same input gives byte-identical PNGs.
 
   compare A.png B.png [--diff DIFF.png]

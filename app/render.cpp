@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kRenderUsage =
-    "usage: eugene render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME --scene SCENE | --eye "
+    "usage: eugene render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME [--scene SCENE] | --eye "
     "x,y,z "
     "--target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]";
 
@@ -73,10 +73,23 @@ core::Result<std::vector<int>> frame_list(const std::string& text, int frame_cou
   return frames;
 }
 
-core::Result<scenes::Camera> named_camera(const Args& args, const std::string& name) {
+// The camera called `name`: from --scene's list when given, else from the
+// input's own cameras (a run's scene.glb holds its scene's).
+core::Result<scenes::Camera> named_camera(const Args& args, const std::string& name,
+                                          const exporters::RenderScene& input, const fs::path& input_file) {
   const auto scene_arg = args.value("--scene");
-  if (!scene_arg)
-    return std::unexpected(usage("--camera " + name + " needs --scene SCENE (its cameras list)"));
+  if (!scene_arg) {
+    std::string known;
+    for (const scenes::Camera& camera : input.cameras) {
+      if (camera.name == name) return camera;
+      known += (known.empty() ? "" : ", ") + camera.name;
+    }
+    return core::fail(core::ErrorCode::kBadInput,
+                      "no camera named '" + name + "' (" +
+                          (known.empty() ? "it has none" : "it has " + known) +
+                          "; --scene SCENE takes a scene file's)",
+                      input_file.string());
+  }
   fs::path file = *scene_arg;
   if (!fs::is_regular_file(file) && file.extension().empty())
     file = fs::path(EUGENE_ASSETS_DIR) / "scenes" / (*scene_arg + ".yaml");
@@ -149,7 +162,7 @@ core::Result<int> run_render(const Argv& argv) {
       camera.fov = core::deg_to_rad(*degrees);
     }
   } else if (camera_name && *camera_name != "auto") {
-    auto named = named_camera(*args, *camera_name);
+    auto named = named_camera(*args, *camera_name, *scene, input);
     if (!named) return std::unexpected(named.error());
     camera = *named;
   } else {

@@ -9,15 +9,14 @@
 // "<actor>:body" skinned to them, the object and environment nodes) and one
 // take "Scene" with one key per frame at `fps`, the GLB's frame 0 at time 0.
 // Blender makes one armature per glTF skin, named after the skin's common
-// ancestor: the actor for a single actor, the scene (with the actor nodes as
-// bones) for several, because write_gltf writes one skin for all actors.
-// Frames are Blender's FBX conventions: Y up, centimetre units with the ×100
-// on the top nodes (UnitScaleFactor 1), so importers that honour the file's
-// axes and units (Blender; assimp with the unit factor applied) get Eugene's
-// poses back in metres. Blender turns bones to point along their local Y
-// axis and re-binds the body (the root joint's bind pose becomes its glTF
-// node pose, the vertices moved to match), so joint-local frames and rest
-// vertices differ from the GLB's; posed joints and vertices do not.
+// ancestor: write_gltf writes a skin per actor, so an armature per actor,
+// named after it. Frames are Blender's FBX conventions: Y up, centimetre
+// units with the ×100 on the top nodes (UnitScaleFactor 1), so importers
+// that honour the file's axes and units (Blender; assimp with the unit factor
+// applied) get Eugene's poses back in metres. Blender turns bones to point
+// along their local Y axis, so joint-local frames differ from the GLB's;
+// posed joints and vertices, and the unposed body (the GLB's nodes carry the
+// bind pose), do not.
 //
 // Deterministic: the same GLB gives the same FBX bytes (Blender runs with a
 // fixed Python hash seed and a fixed header time).

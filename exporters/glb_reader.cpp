@@ -222,6 +222,24 @@ core::Result<RenderScene> convert(const aiScene& scene, const std::string& file,
       }
     }
   }
+  // Cameras at their node's first-frame pose: a glTF camera looks down its
+  // node's -Z with +Y up. assimp keeps the vertical field of view as
+  // mHorizontalFOV when the file gives no aspect ratio (as Eugene writes),
+  // and scales it by the ratio when there is one.
+  for (unsigned c = 0; c < scene.mNumCameras; ++c) {
+    const aiCamera& ai = *scene.mCameras[c];
+    const aiNode* node = find_node(scene.mRootNode, ai.mName.C_Str());
+    if (node == nullptr) continue;
+    const Eigen::Affine3d pose = to_eugene(world[0].at(node));
+    scenes::Camera camera;
+    camera.name = ai.mName.C_Str();
+    camera.eye = pose.translation();
+    camera.target = camera.eye + pose.linear() * to_eugene(aiVector3D(0, 0, -1));
+    camera.fov = ai.mAspect > 0.0f ? 2.0 * std::atan(std::tan(0.5 * ai.mHorizontalFOV) / ai.mAspect)
+                                   : static_cast<double>(ai.mHorizontalFOV);
+    if (camera.eye.allFinite() && camera.target.allFinite() && camera.fov > 0.0 && camera.fov < core::kPi)
+      out.cameras.push_back(camera);
+  }
   if (std::string why = out.validate(); !why.empty()) return core::bad_input(file, 0, why);
   return out;
 }

@@ -282,6 +282,12 @@ std::string check(const ExportScene& scene) {
     name(body.name);
     if (const auto reason = scenes::validate(body.shape)) return "body '" + body.name + "': " + *reason;
   }
+  for (const scenes::Camera& camera : scene.cameras) {
+    name(camera.name);
+    if (!camera.eye.allFinite() || !camera.target.allFinite() || (camera.target - camera.eye).norm() < 1e-9 ||
+        !(camera.fov > 0.0 && camera.fov < core::kPi))
+      return "camera '" + camera.name + "' has no view (eye, target, field of view)";
+  }
   if (!clash.empty()) return "the scene has " + clash;
   return {};
 }
@@ -356,6 +362,23 @@ std::unique_ptr<aiScene> build(const ExportScene& scene) {
   return b.finish(root, scene.name + ":animation", scene.fps);
 }
 
+// The camera's node: at the eye, its -Z toward the target and its +Y as
+// near the world's up as the view allows.
+GltfCamera camera_node(const scenes::Camera& camera) {
+  const Vec3 forward = (to_gltf() * (camera.target - camera.eye)).normalized();
+  Vec3 right = forward.cross(Vec3::UnitY());
+  if (right.norm() < 1e-9) right = Vec3::UnitX();  // looking straight up or down
+  right.normalize();
+  const Vec3 back = -forward;  // the camera's +Z
+  Mat3 axes;
+  axes.col(0) = right;
+  axes.col(1) = back.cross(right);
+  axes.col(2) = back;
+  const Quat q = Quat(axes).normalized();
+  const Vec3 eye = to_gltf() * camera.eye;
+  return {camera.name, {eye.x(), eye.y(), eye.z()}, {q.x(), q.y(), q.z(), q.w()}, camera.fov};
+}
+
 struct Blob {
   std::string name;  // "" for the main file, else the extension of a side file ("bin")
   std::string bytes;
@@ -387,9 +410,10 @@ core::Result<void> write_gltf(const ExportScene& scene, const fs::path& out, Glt
     if (!blobs) return std::unexpected(blobs.error());
     if (blobs->empty() || !blobs->front().name.empty() || blobs->size() > 2)
       return core::fail(core::ErrorCode::kInternal, "assimp wrote an unexpected glTF layout", out.string());
-    const GltfMetadata metadata{scene.generator, scene.scene_hash, scene.seed};
+    GltfAdditions additions{scene.generator, scene.scene_hash, scene.seed, {}};
+    for (const scenes::Camera& camera : scene.cameras) additions.cameras.push_back(camera_node(camera));
     return write_gltf_files(blobs->front().bytes, blobs->size() == 2 ? &(*blobs)[1].bytes : nullptr, format,
-                            metadata, out);
+                            additions, out);
   } catch (const std::exception& e) {
     // assimp throws on internal failures; nlohmann on names that are not UTF-8.
     return core::fail(core::ErrorCode::kInternal, std::string("glTF export failed: ") + e.what(),

@@ -16,8 +16,9 @@
 // it holding "<actor>:<joint>" nodes (so two actors with one skeleton do not
 // clash) and the skinned mesh node "<actor>:body"; the object is a node named
 // after it with "<object>:<part>" children; the environment is the node
-// "environment" with one child per body, named after it. All names must be
-// unique. Metadata go to asset.extras as {"generator", "seed", "scene_hash"}.
+// "environment" with one child per body, named after it; each camera is a
+// node named after it under the root. All names must be unique. Metadata go to asset.extras as {"generator",
+// "seed", "scene_hash"}.
 //
 // Skins: one per actor ("<actor>:body", that actor's joints only), so that
 // importers make one armature per actor (assimp 5.2 writes one skin for all:
@@ -38,6 +39,7 @@
 #include "core/geometry.h"
 #include "exporters/body_mesh.h"
 #include "mocap/skeleton.h"
+#include "scenes/scene.h"
 #include "scenes/shapes.h"
 
 namespace eugene::exporters {
@@ -62,6 +64,7 @@ struct ExportScene {
   std::vector<ExportActor> actors;
   std::optional<ExportObject> object;
   std::vector<scenes::Body> environment;  // static, poses [m, world]
+  std::vector<scenes::Camera> cameras;    // [m, world], written as glTF camera nodes named after them
   double fps = 30.0;                      // [frames/s] of every animated track
   std::string generator;                  // e.g. "eugene 0.1.0"
   std::string scene_hash;

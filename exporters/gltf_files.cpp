@@ -123,12 +123,31 @@ core::Result<void> split_skins(Json& gltf, std::string& buffer, const std::strin
   return {};
 }
 
-// The metadata, and no declared extension that nothing uses: assimp 5.2
-// declares KHR_materials_volume for every material and FB_ngon_encoding
-// (ngons as triangle fans), which means nothing for triangle meshes.
-void finish_json(Json& gltf, const GltfMetadata& metadata) {
+// Cameras as nodes under the scene's root node (whose transform is the
+// identity). No aspect ratio: viewers use their viewport's.
+void add_cameras(Json& gltf, const std::vector<GltfCamera>& cameras) {
+  if (cameras.empty()) return;
+  Json& root = gltf["nodes"][gltf["scenes"][gltf.value("scene", 0)]["nodes"][0].get<std::size_t>()];
+  for (const GltfCamera& camera : cameras) {
+    gltf["cameras"].push_back({{"name", camera.name},
+                               {"type", "perspective"},
+                               {"perspective", {{"yfov", camera.yfov}, {"znear", 0.05}}}});
+    gltf["nodes"].push_back({{"name", camera.name},
+                             {"camera", gltf["cameras"].size() - 1},
+                             {"rotation", camera.rotation},
+                             {"translation", camera.translation}});
+    root["children"].push_back(gltf["nodes"].size() - 1);
+  }
+}
+
+// The metadata, cameras, and no declared extension that nothing uses:
+// assimp 5.2 declares KHR_materials_volume for every material and
+// FB_ngon_encoding (ngons as triangle fans), which means nothing for
+// triangle meshes.
+void finish_json(Json& gltf, const GltfAdditions& additions) {
   gltf["asset"]["extras"] = {
-      {"generator", metadata.generator}, {"seed", metadata.seed}, {"scene_hash", metadata.scene_hash}};
+      {"generator", additions.generator}, {"seed", additions.seed}, {"scene_hash", additions.scene_hash}};
+  add_cameras(gltf, additions.cameras);
   mark_vertex_views(gltf);
   if (!gltf.contains("extensionsUsed")) return;
   std::set<std::string> used;
@@ -171,7 +190,7 @@ void clear_unused(std::string& buffer, const Json& gltf) {
 }
 
 // assimp 5.2 writes no asset.extras: the JSON chunk is rewritten with them.
-core::Result<std::string> patch_glb(std::string_view glb, const GltfMetadata& metadata,
+core::Result<std::string> patch_glb(std::string_view glb, const GltfAdditions& additions,
                                     const std::string& out) {
   const auto bad = [&] {
     return core::fail(core::ErrorCode::kInternal, "assimp wrote a malformed GLB", out);
@@ -189,7 +208,7 @@ core::Result<std::string> patch_glb(std::string_view glb, const GltfMetadata& me
     clear_unused(bin, gltf);
   }
   if (auto split = split_skins(gltf, bin, out); !split) return std::unexpected(split.error());
-  finish_json(gltf, metadata);
+  finish_json(gltf, additions);
   std::string json = gltf.dump();
   json.append((4 - json.size() % 4) % 4, ' ');  // chunks are 4-byte aligned, JSON padded with spaces
   std::string result;
@@ -210,17 +229,17 @@ core::Result<std::string> patch_glb(std::string_view glb, const GltfMetadata& me
 }  // namespace
 
 core::Result<void> write_gltf_files(std::string_view main, const std::string* buffer, GltfFormat format,
-                                    const GltfMetadata& metadata, const fs::path& out) {
+                                    const GltfAdditions& additions, const fs::path& out) {
   const std::string shown = out.string();
   if (format == GltfFormat::kGlb) {
-    auto glb = patch_glb(main, metadata, shown);
+    auto glb = patch_glb(main, additions, shown);
     if (!glb) return std::unexpected(glb.error());
     return core::write_file_atomic(out, *glb);
   }
   Json gltf = Json::parse(main, nullptr, false);
   if (gltf.is_discarded() || (buffer != nullptr && gltf["buffers"].size() != 1))
     return core::fail(core::ErrorCode::kInternal, "assimp wrote an unexpected glTF layout", shown);
-  finish_json(gltf, metadata);
+  finish_json(gltf, additions);
   fs::path bin;
   if (buffer != nullptr) {
     // The blob exporter names the buffer after its own placeholder path.

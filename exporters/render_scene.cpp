@@ -136,6 +136,7 @@ std::string RenderScene::validate() const {
 core::Result<RenderScene> from_export(const ExportScene& scene) {
   RenderScene out;
   out.fps = scene.fps;
+  out.cameras = scene.cameras;
   out.frame_count = 1;
   for (const scenes::Body& body : scene.environment)
     out.fixed.push_back(to_render_mesh(tessellate(body.shape), body.name,

@@ -17,6 +17,7 @@
 #include "core/geometry.h"
 #include "exporters/body_mesh.h"
 #include "exporters/gltf_export.h"
+#include "scenes/scene.h"
 
 namespace eugene::exporters {
 
@@ -57,8 +58,9 @@ struct RenderScene {
   std::vector<RenderMesh> fixed;  // static [m, world]
   std::vector<SkinnedMesh> skinned;
   std::vector<RigidMesh> rigid;
-  double fps = 30.0;    // [frames/s]
-  int frame_count = 1;  // frames 0 .. frame_count - 1
+  double fps = 30.0;                    // [frames/s]
+  int frame_count = 1;                  // frames 0 .. frame_count - 1
+  std::vector<scenes::Camera> cameras;  // [m, world] those the input defines
 
   // The skinned and rigid meshes posed at `frame` [m, world], clamped to the
   // last frame of each track. `fixed` is not copied: draw it alongside.

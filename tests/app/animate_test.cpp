@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/pipeline/planning_scene_yaml.h"
+#include "tests/support/gltf_json.h"
 #include "tests/support/run_eugene.h"
 #include "tests/support/test_paths.h"
 
@@ -57,6 +58,25 @@ TEST(Animate, MariachiWritesEveryOutputAndTheGlbPassesTheKhronosValidator) {
       std::system(("node " + quoted(validator) + " " + quoted(dir / "scene.glb") + " >/dev/null").c_str());
   EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0)
       << "run scripts/setup.sh to install the validator";
+
+  // The scene's cameras travel in the GLB: a named one renders without the
+  // scene file; an unknown name is refused, listing those there are.
+  const auto glb = testing::gltf_json(dir / "scene.glb");
+  ASSERT_EQ(glb["cameras"].size(), 1u);
+  EXPECT_EQ(glb["cameras"][0]["name"], "overview");
+  const fs::path frames = testing::temp_dir("animate_mariachi_frames");
+  const auto render = eugene(
+      "render " + quoted(dir) + " --frames 0 --size 64x48 --camera overview -o " + quoted(frames / "ok"),
+      "mariachi_render");
+  EXPECT_EQ(render.status, 0) << render.err;
+  EXPECT_TRUE(fs::is_regular_file(frames / "ok" / "frame_0000.png"));
+  const auto unknown =
+      eugene("render " + quoted(dir) + " --frames 0 --size 64x48 --camera nope -o " + quoted(frames / "bad"),
+             "mariachi_render_bad");
+  EXPECT_EQ(unknown.status, 65);
+  EXPECT_NE(unknown.err.find("scene.glb: no camera named 'nope' (it has overview;"), std::string::npos)
+      << unknown.err;
+  EXPECT_FALSE(fs::exists(frames / "bad"));
 
   // The same scene and seed give the same files.
   const fs::path again = testing::temp_dir("animate_mariachi_again") / "out";

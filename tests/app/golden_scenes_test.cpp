@@ -36,7 +36,7 @@ TEST_P(BuiltinSceneGolden, FramesMatchTheirGoldens) {
   ASSERT_EQ(run.status, 0) << run.err;
   const auto render =
       eugene("render " + quoted(dir / "run") + " --frames " + g.frames +
-                 " --size 320x240 --camera overview --scene " + name + " -o " + quoted(dir / "frames"),
+                 " --size 320x240 --camera overview -o " + quoted(dir / "frames"),
              "golden_render_" + name);
   ASSERT_EQ(render.status, 0) << render.err;
   const char* update = std::getenv("EUGENE_UPDATE_GOLDENS");

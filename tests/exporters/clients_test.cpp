@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "exporters/fbx_export.h"
 #include "tests/exporters/client_support.h"
 
 namespace eugene::exporters {
@@ -74,24 +75,9 @@ TEST(Clients, BlenderImportsTheGlbWithEugenesSkeletonTimingAndPoses) {
   std::printf("Blender GLB: largest bone head error over all joints %.3g m\n", worst);
 }
 
-TEST(Clients, BlenderMakesAnArmaturePerActor) {
-  const fs::path dir = testing::temp_dir("clients-blender-pair");
-  const Walker w = client_testing::write_walker(dir);
-  ASSERT_FALSE(w.glb.empty());
-  // The same walk twice, the second 1.2 m to the left.
-  mocap::Clip shifted = w.clip;
-  for (mocap::Pose& pose : shifted.frames) pose.translations[0] += Vec3(0.0, 1.2, 0.0);
-  ExportScene scene;
-  scene.name = "pair";
-  scene.fps = w.clip.fps;
-  scene.actors.push_back({"alice", &w.clip.skeleton, &w.clip, w.mesh});
-  scene.actors.push_back({"bob", &w.clip.skeleton, &shifted, w.mesh});
-  const fs::path glb = dir / "pair.glb";
-  const auto written = write_gltf(scene, glb, GltfFormat::kGlb);
-  ASSERT_TRUE(written.has_value()) << written.error().what();
-  const nlohmann::json report = client_testing::blender_inspect(glb, w);
-  ASSERT_TRUE(report.is_object());
-
+// Blender's armatures, unposed bodies and posed wrists for the two walkers
+// "alice" and "bob" (the second on `shifted`), from the GLB or the FBX made of it.
+void expect_an_armature_per_actor(const nlohmann::json& report, const Walker& w, const mocap::Clip& shifted) {
   ASSERT_EQ(report["armatures"].size(), 2u);
   ASSERT_EQ(report["skins"].size(), 2u);
   const int hand = w.roles.left_arm.wrist;
@@ -115,6 +101,36 @@ TEST(Clients, BlenderMakesAnArmaturePerActor) {
       EXPECT_LT((blender - eugene).norm(), kTolerance) << "frame " << frames[f];
     }
   }
+}
+
+TEST(Clients, BlenderMakesAnArmaturePerActorFromTheGlbAndTheFbx) {
+  const fs::path dir = testing::temp_dir("clients-blender-pair");
+  const Walker w = client_testing::write_walker(dir);
+  ASSERT_FALSE(w.glb.empty());
+  // The same walk twice, the second 1.2 m to the left.
+  mocap::Clip shifted = w.clip;
+  for (mocap::Pose& pose : shifted.frames) pose.translations[0] += Vec3(0.0, 1.2, 0.0);
+  ExportScene scene;
+  scene.name = "pair";
+  scene.fps = w.clip.fps;
+  scene.actors.push_back({"alice", &w.clip.skeleton, &w.clip, w.mesh});
+  scene.actors.push_back({"bob", &w.clip.skeleton, &shifted, w.mesh});
+  const fs::path glb = dir / "pair.glb";
+  const auto written = write_gltf(scene, glb, GltfFormat::kGlb);
+  ASSERT_TRUE(written.has_value()) << written.error().what();
+  {
+    SCOPED_TRACE("GLB");
+    const nlohmann::json report = client_testing::blender_inspect(glb, w);
+    ASSERT_TRUE(report.is_object());
+    expect_an_armature_per_actor(report, w, shifted);
+  }
+  SCOPED_TRACE("FBX");
+  const fs::path fbx = dir / "pair.fbx";
+  const auto converted = write_fbx(glb, fbx, w.clip.fps);
+  ASSERT_TRUE(converted.has_value()) << converted.error().what();
+  const nlohmann::json report = client_testing::blender_inspect(fbx, w);
+  ASSERT_TRUE(report.is_object());
+  expect_an_armature_per_actor(report, w, shifted);
 }
 
 TEST(Clients, ThreeJsPosesTheGlbLikeEugene) {

@@ -20,9 +20,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/files.h"
+#include "exporters/glb_reader.h"
 #include "mocap/bvh.h"
 #include "mocap/roles.h"
 #include "tests/exporters/assimp_pose.h"
+#include "tests/support/gltf_json.h"
 #include "tests/support/test_paths.h"
 
 namespace eugene::exporters {
@@ -223,16 +225,7 @@ TEST(GltfExport, BandaiNamcoAndCmuClipsRoundTrip) {
       "bandai");
 }
 
-// The JSON of a written .glb (chunk 0) or .gltf.
-nlohmann::json gltf_json(const fs::path& file) {
-  const auto bytes = core::read_file(file, 64u << 20);
-  EXPECT_TRUE(bytes.has_value());
-  if (!bytes) return {};
-  if (file.extension() == ".gltf") return nlohmann::json::parse(*bytes);
-  std::uint32_t size = 0;
-  std::memcpy(&size, bytes->data() + 12, 4);
-  return nlohmann::json::parse(bytes->substr(20, size));
-}
+using testing::gltf_json;
 
 // Two walkers (one skeleton, so their joint names must not clash), a
 // two-part box carried along a turning track, and a room of every primitive.
@@ -270,6 +263,8 @@ struct Crowd {
     ramp.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0.4}, {2, 2, 2}};
     ramp.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}, {4, 4, 4}};  // the last has no area
     scene.environment.push_back({"ramp", ramp, Transform(Eigen::Translation3d(1, 2, 0))});
+    scene.cameras.push_back({"corner", Vec3(-4, -3, 2.5), Vec3(0.5, 0.5, 0.8), core::deg_to_rad(45.0)});
+    scene.cameras.push_back({"above", Vec3(0, 0, 9), Vec3(0, 0, 0), core::deg_to_rad(70.0)});
   }
 };
 
@@ -290,6 +285,21 @@ TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
     EXPECT_EQ(json["asset"]["extras"]["generator"], "eugene test");
     EXPECT_EQ(json["asset"]["extras"]["seed"], 42);
     EXPECT_EQ(json["asset"]["extras"]["scene_hash"], "0123abcd");
+
+    // The cameras come back as they went: eye, view direction, vertical
+    // field of view (one looks straight down).
+    const auto rendered = read_gltf_scene(out);
+    ASSERT_TRUE(rendered.has_value()) << rendered.error().what();
+    ASSERT_EQ(rendered->cameras.size(), crowd.scene.cameras.size());
+    for (std::size_t c = 0; c < crowd.scene.cameras.size(); ++c) {
+      const scenes::Camera& sent = crowd.scene.cameras[c];
+      const scenes::Camera& back = rendered->cameras[c];
+      EXPECT_EQ(back.name, sent.name);
+      EXPECT_LT((back.eye - sent.eye).norm(), 1e-5) << sent.name;
+      EXPECT_LT(((back.target - back.eye).normalized() - (sent.target - sent.eye).normalized()).norm(), 1e-5)
+          << sent.name;
+      EXPECT_NEAR(back.fov, sent.fov, 1e-6) << sent.name;
+    }
 
     // A skin per actor, of that actor's joints only, so that importers make
     // one armature per actor.
