@@ -84,8 +84,7 @@ Matrix4 file_to_eugene(double metres_per_unit) {
 // The skinned body as assimp sees it.
 struct FileSkin {
   const aiMesh* mesh = nullptr;
-  Matrix4 rest_to_eugene;          // the mesh's vertices -> Eugene world at rest
-  std::vector<int> joint_of_bone;  // Eugene joint index per aiBone
+  Matrix4 rest_to_eugene;  // the mesh's vertices -> Eugene world at rest
 };
 
 FileSkin file_skin(const aiScene& scene, const Walker& w) {
@@ -105,76 +104,27 @@ FileSkin file_skin(const aiScene& scene, const Walker& w) {
   skin.rest_to_eugene = file_to_eugene(metres_per_unit(scene)) * eigen(rest);
   for (unsigned b = 0; b < skin.mesh->mNumBones; ++b) {
     const std::string name = skin.mesh->mBones[b]->mName.C_Str();
-    skin.joint_of_bone.push_back(w.clip.skeleton.find(name.substr(std::string(kActor).size() + 1)));
-    EXPECT_GE(skin.joint_of_bone.back(), 0) << "bone " << name << " is no joint";
-    if (skin.joint_of_bone.back() < 0) return {};
+    const int joint = w.clip.skeleton.find(name.substr(std::string(kActor).size() + 1));
+    EXPECT_GE(joint, 0) << "bone " << name << " is no joint";
+    if (joint < 0) return {};
   }
   return skin;
 }
 
-// Per Eugene joint, the file's skinning transform at `frame`: its rest
-// vertices [m, Eugene world] -> posed [m, Eugene world].
-std::vector<Matrix4> file_skinning(const aiScene& scene, const FileSkin& skin, const Walker& w, int frame) {
-  const std::map<std::string, aiMatrix4x4> world = posed_nodes(scene, static_cast<unsigned>(frame));
-  const Matrix4 to_eugene = file_to_eugene(metres_per_unit(scene));
-  const Matrix4 from_rest = skin.rest_to_eugene.inverse();
-  std::vector<Matrix4> out(w.clip.skeleton.size(), Matrix4::Identity());
-  for (unsigned b = 0; b < skin.mesh->mNumBones; ++b) {
-    const aiBone* bone = skin.mesh->mBones[b];
-    out[skin.joint_of_bone[b]] =
-        to_eugene * eigen(world.at(bone->mName.C_Str()) * bone->mOffsetMatrix) * from_rest;
-  }
-  return out;
-}
-
 // The largest distance [m, Eugene world] between assimp's skinned body and
-// Eugene's (forward kinematics + linear blend skinning) at `frames`.
-//
-// Blender re-binds the body: its glTF importer takes the root joint's rest
-// from the node, not from the inverse bind matrix, and moves the vertices to
-// match (so posing is unchanged). The per-joint change of bind D_j is read
-// off frame 0 (file skinning^-1 * Eugene skinning); each file vertex must
-// then be an Eugene vertex moved by its weighted D_j, which pairs them, and
-// every Eugene vertex must be found. `rebind` is the largest
-// distance a vertex was moved. Frame 0 checks little of the skinning then;
-// the other frames do.
-std::vector<double> skinning_errors(const aiScene& scene, const Walker& w, const std::vector<int>& frames,
-                                    double& rebind) {
+// Eugene's (forward kinematics + linear blend skinning) at `frames`. The
+// file's unposed vertices must be Eugene's bind-pose vertices (the GLB's
+// nodes carry the bind pose, so Blender keeps the body where it was bound):
+// that pairs them, and every Eugene vertex must be found.
+std::vector<double> skinning_errors(const aiScene& scene, const Walker& w, const std::vector<int>& frames) {
   const FileSkin skin = file_skin(scene, w);
   if (skin.mesh == nullptr) return std::vector<double>(frames.size(), 1e9);
-  const auto eugene_skinning = [&w](int frame) {
-    const std::vector<core::Transform> fk = mocap::forward_kinematics(w.clip.skeleton, w.clip.frames[frame]);
-    std::vector<Matrix4> out;
-    for (int j = 0; j < w.clip.skeleton.size(); ++j)
-      out.push_back((fk[j] * w.mesh.bind_pose[j].inverse()).matrix());
-    return out;
-  };
-  const std::vector<Matrix4> file0 = file_skinning(scene, skin, w, 0), eugene0 = eugene_skinning(0);
-  std::vector<Matrix4> rebinds(eugene0.size(), Matrix4::Identity());
-  rebind = 0.0;
-  for (std::size_t j = 0; j < file0.size(); ++j) {
-    rebinds[j] = file0[j].inverse() * eugene0[j];
-  }
-  // Eugene's vertices as the file should hold them, by 0.1 mm cells.
+  // Eugene's vertices by 0.1 mm cells.
   const auto cell = [](const Vec3& p) {
     return std::array<long, 3>{std::lround(p.x() * 1e4), std::lround(p.y() * 1e4), std::lround(p.z() * 1e4)};
   };
-  std::vector<Vec3> moved(w.mesh.positions.size()), moved_normals(w.mesh.positions.size());
   std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
-  for (std::size_t i = 0; i < w.mesh.positions.size(); ++i) {
-    Eigen::Vector4d p = Eigen::Vector4d::Zero();
-    Vec3 n = Vec3::Zero();
-    for (const Influence& influence : w.mesh.influences[i]) {
-      if (influence.weight == 0.0) continue;
-      const Matrix4& d = rebinds[influence.joint];
-      p += influence.weight * d * w.mesh.positions[i].homogeneous();
-      n += influence.weight * d.topLeftCorner<3, 3>() * w.mesh.normals[i];
-    }
-    moved[i] = p.head<3>();
-    moved_normals[i] = n.normalized();
-    rebind = std::max(rebind, (moved[i] - w.mesh.positions[i]).norm());
-    grid[cell(moved[i])].push_back(i);
-  }
+  for (std::size_t i = 0; i < w.mesh.positions.size(); ++i) grid[cell(w.mesh.positions[i])].push_back(i);
   const aiMesh* mesh = skin.mesh;
   std::vector<std::size_t> pair(mesh->mNumVertices, SIZE_MAX);
   std::set<std::array<long, 3>> seen;
@@ -192,8 +142,8 @@ std::vector<double> skinning_errors(const aiScene& scene, const Walker& w, const
         for (long dz = -1; dz <= 1; ++dz)
           if (const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz}); it != grid.end())
             for (std::size_t i : it->second)
-              if (const double d = (moved_normals[i] - normal).norm();
-                  (moved[i] - rest).norm() < 1e-4 && d < best_normal) {
+              if (const double d = (w.mesh.normals[i] - normal).norm();
+                  (w.mesh.positions[i] - rest).norm() < 1e-4 && d < best_normal) {
                 pair[v] = i;
                 best_normal = d;
               }
@@ -276,9 +226,7 @@ TEST(FbxExport, MannequinWalkRoundTripsThroughAssimpAndBlender) {
   }
   for (int j = 0; j < skeleton.size(); ++j) EXPECT_TRUE(animated.contains(w.node(j))) << w.node(j);
   const std::vector<int> checked{0, w.middle(), w.last()};
-  double rebind = 0.0;
-  const std::vector<double> vertices = skinning_errors(*back, w, checked, rebind);
-  std::printf("assimp: Blender moved the bind pose by up to %.3g m\n", rebind);
+  const std::vector<double> vertices = skinning_errors(*back, w, checked);
   for (std::size_t f = 0; f < checked.size(); ++f) {
     const double joints = joint_error(*back, w, checked[f]);
     EXPECT_LT(joints, kAssimpTolerance) << "frame " << checked[f];
