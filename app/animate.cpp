@@ -34,12 +34,15 @@ nlohmann::ordered_json quality_json(const pipeline::ActorAnimation& actor, const
   const mocap::LocomotionResult& loco = actor.locomotion;
   const mocap::JointContacts planted{loco.left_heel, loco.left_toe, loco.right_heel, loco.right_toe};
   const mocap::FootSkate skate = mocap::foot_skate(actor.clip, roles, planted);
+  const mocap::FootSkate design_skate = mocap::foot_skate(actor.clip, roles, loco.design_contacts);
   const mocap::PathError path = mocap::path_error(actor.clip, roles, trajectory);
   const mocap::Continuity jumps = mocap::continuity(actor.clip);
   const mocap::ContactHeight height = mocap::contact_height(
       actor.clip, roles, planted, member.library->ankle_rest_height(), member.library->toe_rest_height());
   return {
       {"foot_skate_mm_per_frame", {{"mean", skate.mean_mm}, {"max", skate.max_mm}}},
+      {"foot_skate_design_contacts_mm_per_frame",
+       {{"mean", design_skate.mean_mm}, {"max", design_skate.max_mm}}},
       {"path_error_cm", {{"rms", path.rms_cm}, {"max", path.max_cm}}},
       {"heading_error_deg", path.max_heading_deg},
       {"contact_height_error_m", height.max_abs_error_m},

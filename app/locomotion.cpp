@@ -46,6 +46,7 @@ core::Result<int> run_locomotion(const Argv& argv) {
   const mocap::JointContacts planted{result->left_heel, result->left_toe, result->right_heel,
                                      result->right_toe};
   const mocap::FootSkate skate = mocap::foot_skate(result->clip, roles, planted);
+  const mocap::FootSkate design_skate = mocap::foot_skate(result->clip, roles, result->design_contacts);
   const mocap::PathError path = mocap::path_error(result->clip, roles, *trajectory);
   const mocap::Continuity jumps = mocap::continuity(result->clip);
   const mocap::ContactHeight height = mocap::contact_height(
@@ -58,6 +59,8 @@ core::Result<int> run_locomotion(const Argv& argv) {
       {"fps", fps},
       {"joints", result->clip.skeleton.size()},
       {"foot_skate_mm_per_frame", {{"mean", skate.mean_mm}, {"max", skate.max_mm}}},
+      {"foot_skate_design_contacts_mm_per_frame",
+       {{"mean", design_skate.mean_mm}, {"max", design_skate.max_mm}}},
       {"path_error_cm", {{"rms", path.rms_cm}, {"max", path.max_cm}}},
       {"heading_error_deg", path.max_heading_deg},
       {"contact_height_error_m", {{"max_abs", height.max_abs_error_m}, {"mean", height.mean_error_m}}},

@@ -140,6 +140,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
   const Quat above_rotation(above_pelvis.rotation());
   const Quat above_inverse = above_rotation.conjugate();
 
+  Clip unlocked = result.clip;  // the blended motion, for its DESIGN §5 contacts
   BlendedSample blend;
   blend.resize(joints);
   WorldPose world;
@@ -173,6 +174,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     pose.rotations[roles.pelvis] = (above_inverse * pelvis_rotation).normalized();
     pose.translations[roles.pelvis] = above_pelvis.inverse() * pelvis_position;
 
+    unlocked.frames[f] = pose;
     if (settings.foot_locking) {
       world_pose(skeleton, pose, world);
       FootPlant plant;
@@ -232,6 +234,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
       }
     }
   }
+  result.design_contacts = detect_contacts(unlocked, roles);
   return result;
 }
 

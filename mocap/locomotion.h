@@ -33,6 +33,7 @@
 #include "core/error.h"
 #include "mocap/foot_lock.h"
 #include "mocap/motion_library.h"
+#include "mocap/quality.h"
 #include "mocap/skeleton.h"
 #include "mocap/trajectory.h"
 
@@ -76,6 +77,10 @@ struct LocomotionResult {
   // Per frame and joint: 1 where the ankle (heel) or the toe was pinned. The
   // DESIGN §5 skate is per joint: a rolling heel at heel-off is not planted.
   std::vector<unsigned char> left_heel, left_toe, right_heel, right_toe;
+  // The DESIGN §5 contacts (low and slow joints) of the blended motion before
+  // foot locking: the skate figure of DESIGN §5 is foot_skate(clip, roles,
+  // design_contacts).
+  JointContacts design_contacts;
   std::vector<double> phase;  // [0, 1) per frame
   LocomotionReport report;
 };
