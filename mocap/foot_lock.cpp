@@ -92,14 +92,14 @@ void FootLocker::lock_leg(const LegRoles& leg, FootState& s, bool heel, bool toe
   if (has_toe) s.blended_toe = toe_now;
 
   // Late in a stance, with the heel's pin behind the hip, the leg may no
-  // longer reach it on the floor: the heel peels off and the toe carries the
-  // foot until it leaves the floor too. (A heel strike ahead of the hip on a
-  // straight leg is not late.)
+  // longer reach it on the floor: the heel peels off (or is not put down)
+  // and the toe carries the foot until it leaves the floor too. (A heel
+  // strike ahead of the hip on a straight leg is not late.)
   const Vec3 across = world.positions[roles_.left_leg.hip] - world.positions[roles_.right_leg.hip];
   const Vec3 forward = across.cross(Vec3::UnitZ()).normalized();
   if (!toe) s.heel_peeled = s.toe_lifted = false;
   toe = toe && !s.toe_lifted;
-  if (heel && toe) {
+  if (heel) {
     const Vec2 pin = s.heel_pinned ? s.heel_pin : Vec2(ankle_xy + s.correction);
     const Vec3 heel_on_floor(pin.x(), pin.y(), ankle_floor_height_);
     if ((heel_on_floor - hip).norm() > soft && (heel_on_floor - hip).dot(forward) < 0.0) s.heel_peeled = true;

@@ -207,17 +207,15 @@ TEST_P(Figures, MeetTheDesignQualityFigures) {
   EXPECT_LE(path_err.max_cm, 5.0);
   EXPECT_LE(path_err.max_heading_deg, 3.0);
   EXPECT_LE(cont.max_joint_step_rad, 3.0 * source_step);
-  // Not met everywhere yet, held at today's level so they cannot get worse:
-  // the DESIGN-contact skate (targets 1 mean, 5 max mm/frame; met on the
-  // mean with the Bandai Namco library: a peeling heel turns about the
+  EXPECT_LE(height.max_abs_error_m, 0.015);
+  // Not met everywhere yet, held at today's level so it cannot get worse:
+  // the DESIGN-contact skate (targets 1 mean, 5 max mm/frame; the mean is
+  // met with the Bandai Namco library): a peeling heel turns about the
   // pinned toe faster than the blended heel moved, and the project's
-  // library releases toes while the blend still has them low and slow), and
-  // contact height (target 15 mm; met with the project's library and on
-  // six of the nine Bandai Namco paths; on two arcs and the S-curve a few
-  // planted frames stay up to 18 mm above the floor, cause not isolated yet).
+  // library's toes leave the floor (out of the leg's reach) while the blend
+  // still has them low and slow.
   EXPECT_LE(design_skate.mean_mm, 3.0);
-  EXPECT_LE(design_skate.max_mm, 12.5);
-  EXPECT_LE(height.max_abs_error_m, 0.019);
+  EXPECT_LE(design_skate.max_mm, 10.5);
 }
 
 const Scenario kPaths[] = {
