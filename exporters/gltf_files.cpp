@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstring>
 #include <set>
 #include <string>
@@ -93,22 +94,40 @@ core::Result<void> split_skins(Json& gltf, std::string& buffer, const std::strin
       gltf["accessors"].push_back(slice);
       skin["inverseBindMatrices"] = gltf["accessors"].size() - 1;
     }
-    // Indices of zero weights carry no meaning: they become 0.
+    // Indices of zero weights carry no meaning: they become 0. A weighted
+    // index outside the actor's joints would be a writer bug: refused.
     for (const Json& primitive : gltf["meshes"][node["mesh"].get<std::size_t>()]["primitives"]) {
       Json& joints = gltf["accessors"][primitive["attributes"]["JOINTS_0"].get<std::size_t>()];
-      const Json& view = gltf["bufferViews"][joints["bufferView"].get<std::size_t>()];
+      const Json& weights = gltf["accessors"][primitive["attributes"]["WEIGHTS_0"].get<std::size_t>()];
+      // Where an accessor's tightly packed VEC4 data starts in the buffer, or
+      // kNowhere when it is laid out otherwise or runs past its view.
+      constexpr std::size_t kNowhere = SIZE_MAX;
+      const auto start = [&](const Json& accessor, std::size_t component) {
+        const Json& view = gltf["bufferViews"][accessor["bufferView"].get<std::size_t>()];
+        const std::size_t offset = accessor.value("byteOffset", std::size_t{0});
+        const std::size_t bytes = 4 * accessor["count"].get<std::size_t>() * component;
+        const std::size_t at = view.value("byteOffset", std::size_t{0}) + offset;
+        const bool fits = !view.contains("byteStride") && accessor["type"] == "VEC4" &&
+                          offset + bytes <= view.value("byteLength", std::size_t{0}) &&
+                          at + bytes <= buffer.size();
+        return fits ? at : kNowhere;
+      };
       const int type = joints["componentType"];
       const std::size_t size = type == 5121 ? 1 : type == 5123 ? 2 : 0;
-      if (size == 0 || view.contains("byteStride") || joints["type"] != "VEC4") return bad("JOINTS_0 layout");
-      const std::size_t begin =
-          view.value("byteOffset", std::size_t{0}) + joints.value("byteOffset", std::size_t{0});
+      const std::size_t begin = size != 0 ? start(joints, size) : kNowhere;
+      const std::size_t weight_begin = weights["componentType"] == 5126 ? start(weights, 4) : kNowhere;
+      if (begin == kNowhere || weight_begin == kNowhere || weights["count"] != joints["count"])
+        return bad("JOINTS_0/WEIGHTS_0 layout");
       const std::size_t count = 4 * joints["count"].get<std::size_t>();
-      if (begin + count * size > buffer.size()) return bad("JOINTS_0 outside the buffer");
       std::array<std::uint16_t, 4> lowest{0xffff, 0xffff, 0xffff, 0xffff}, highest{};
       for (std::size_t k = 0; k < count; ++k) {
         std::uint16_t index = 0;  // little-endian, as the file
+        float weight = 0.0f;
         std::memcpy(&index, buffer.data() + begin + k * size, size);
-        index = index >= first && index <= last ? static_cast<std::uint16_t>(index - first) : 0;
+        std::memcpy(&weight, buffer.data() + weight_begin + k * 4, 4);
+        const bool own = index >= first && index <= last;
+        if (weight > 0.0f && !own) return bad("'" + name + "' is weighted to another actor's joint");
+        index = own ? static_cast<std::uint16_t>(index - first) : 0;
         std::memcpy(buffer.data() + begin + k * size, &index, size);
         lowest[k % 4] = std::min(lowest[k % 4], index);
         highest[k % 4] = std::max(highest[k % 4], index);

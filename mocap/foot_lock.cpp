@@ -78,6 +78,7 @@ void FootLocker::lock_leg(const LegRoles& leg, FootState& s, bool heel, bool toe
   const double rise = toe_floor_height_ - ankle_floor_height_;  // [m] toe above ankle on a flat foot
   const bool was_pinned = s.heel_pinned || s.toe_pinned;
   const bool was_flat = s.heel_pinned && s.toe_pinned;
+  const bool was_toe = s.toe_pinned;
 
   // A joint of the blended motion that is low and slow is on the floor by
   // the DESIGN §5 test, whatever the contact vote says: it stays pinned.
@@ -158,7 +159,9 @@ void FootLocker::lock_leg(const LegRoles& leg, FootState& s, bool heel, bool toe
     s.correction = carried->first.head<2>() - ankle_xy;
     s.lift = carried->first.z() - ankle.z();
   } else {
-    if (!heel && was_pinned) {
+    // A toe leaving the floor releases the foot's turn even when the heel
+    // stays down (its place and height are then the heel's pin).
+    if (was_pinned && (!heel || was_toe)) {
       s.release = {s.correction, s.applied_turn, s.lift};
       s.release_left = release_frames_;
     }

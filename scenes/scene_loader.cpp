@@ -225,6 +225,8 @@ Result<Actor> read_actor(Loader& loader, const YAML::Node& node, const std::stri
   actor.line = fields->line();
   auto name = fields->text("name");
   if (!name) return std::unexpected(name.error());
+  // Exports name an actor's joints "<actor>:<joint>".
+  if (name->find(':') != std::string::npos) return fields->error("name", "must not contain ':'");
   actor.name = *name;
   auto kind = fields->text("kind", "human");
   if (!kind) return std::unexpected(kind.error());
@@ -380,9 +382,25 @@ Result<void> read_cameras(Loader& loader, Fields& top, Scene& scene) {
     if (!target) return std::unexpected(target.error());
     if (!fov) return std::unexpected(fov.error());
     if (*fov >= 170.0) return fields->error("fov", "must be below 170 degrees");
+    // Exports hold cameras as nodes named after them, beside every other node.
+    const auto taken = [&](const std::string& n) {
+      if (n == "environment" || n == scene.name || n.find(':') != std::string::npos) return true;
+      for (const Body& body : scene.environment)
+        if (body.name == n) return true;
+      for (const Actor& actor : scene.actors)
+        if (actor.name == n) return true;
+      for (const Camera& other : scene.cameras)
+        if (other.name == n) return true;
+      return scene.object.name == n;
+    };
+    if (taken(*name))
+      return fields->error("name",
+                           "'" + *name + "' is taken (by another node of the export) or contains ':'");
     camera.name = *name;
     camera.eye = Vec3((*eye)[0], (*eye)[1], (*eye)[2]) * loader.metres_per_unit;
     camera.target = Vec3((*target)[0], (*target)[1], (*target)[2]) * loader.metres_per_unit;
+    if ((camera.target - camera.eye).norm() < 1e-6)
+      return fields->error("target", "is the eye: nothing to look at");
     camera.fov = core::deg_to_rad(*fov);
     if (auto done = fields->finish(); !done) return std::unexpected(done.error());
     scene.cameras.push_back(camera);

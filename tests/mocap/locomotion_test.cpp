@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -14,10 +15,16 @@
 namespace eugene::mocap {
 namespace {
 
-const MotionLibrary& bandai() {
+// A library loaded once; null (with a failure) when it does not load.
+const MotionLibrary* loaded(const core::Result<MotionLibrary>& library) {
+  if (library) return &*library;
+  ADD_FAILURE() << library.error().what();
+  return nullptr;
+}
+
+const MotionLibrary* bandai() {
   static const auto library = MotionLibrary::load(testing::shared_dir() / "mocap" / "bandai-namco-2");
-  EXPECT_TRUE(library) << library.error().what();
-  return *library;
+  return loaded(library);
 }
 
 Trajectory path(const std::string& spec) {
@@ -45,9 +52,12 @@ Trajectory constant_velocity(double v, double omega, double seconds, double fps 
   return t;
 }
 
-// Largest frame-to-frame local rotation change over a library's source clips.
+// Largest frame-to-frame local rotation change over a library's source clips
+// (read once per library).
 double source_max_joint_step(const std::filesystem::path& library_dir) {
-  double step = 0.0;
+  static std::map<std::filesystem::path, double> known;
+  if (const auto it = known.find(library_dir); it != known.end()) return it->second;
+  double& step = known[library_dir];
   for (const auto& entry : std::filesystem::directory_iterator(library_dir)) {
     if (entry.path().extension() != ".bvh") continue;
     auto bvh = read_bvh(entry.path());
@@ -60,14 +70,15 @@ TEST(Locomotion, RefusesInvalidTrajectoriesNamingTheFrame) {
   EUGENE_REQUIRE_SHARED();
   Trajectory t = constant_velocity(1.0, 0.0, 2.0);
   t.samples[7].omega = std::numeric_limits<double>::quiet_NaN();
-  auto result = animate_locomotion(t, bandai());
+  ASSERT_NE(bandai(), nullptr);
+  auto result = animate_locomotion(t, *bandai());
   ASSERT_FALSE(result);
   EXPECT_EQ(result.error().code, core::ErrorCode::kBadInput);
   EXPECT_NE(result.error().message.find("frame 7"), std::string::npos) << result.error().message;
 
   t = constant_velocity(1.0, 0.0, 2.0);
   t.samples[12].position.x() += 1.0;  // a teleport
-  result = animate_locomotion(t, bandai());
+  result = animate_locomotion(t, *bandai());
   ASSERT_FALSE(result);
   EXPECT_NE(result.error().message.find("frame 12"), std::string::npos) << result.error().message;
   EXPECT_NE(result.error().message.find("jump"), std::string::npos) << result.error().message;
@@ -75,7 +86,8 @@ TEST(Locomotion, RefusesInvalidTrajectoriesNamingTheFrame) {
 
 TEST(Locomotion, ACyclesOwnVelocityReproducesItsJointRotations) {
   EUGENE_REQUIRE_SHARED();
-  const MotionLibrary& library = bandai();
+  ASSERT_NE(bandai(), nullptr);
+  const MotionLibrary& library = *bandai();
   // The straightest cycle: its own point of the velocity space, weight 1.
   int best = 0;
   for (int i = 0; i < static_cast<int>(library.cycles().size()); ++i) {
@@ -142,10 +154,9 @@ struct Scenario {
   const char* spec;
 };
 
-const MotionLibrary& own_library() {
+const MotionLibrary* own_library() {
   static const auto library = MotionLibrary::load(testing::source_dir() / "assets" / "motion");
-  EXPECT_TRUE(library) << library.error().what();
-  return *library;
+  return loaded(library);
 }
 
 enum class Library { kBandai, kOwn };
@@ -155,7 +166,9 @@ class Figures : public ::testing::TestWithParam<std::tuple<Library, Scenario>> {
 TEST_P(Figures, MeetTheDesignQualityFigures) {
   const auto& [which, scenario] = GetParam();
   if (which == Library::kBandai) EUGENE_REQUIRE_SHARED();
-  const MotionLibrary& library = which == Library::kBandai ? bandai() : own_library();
+  const MotionLibrary* chosen = which == Library::kBandai ? bandai() : own_library();
+  ASSERT_NE(chosen, nullptr);
+  const MotionLibrary& library = *chosen;
   const Trajectory trajectory = path(scenario.spec);
   auto result = animate_locomotion(trajectory, library);
   ASSERT_TRUE(result) << result.error().what();

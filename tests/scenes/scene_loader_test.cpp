@@ -124,6 +124,17 @@ TEST_F(SceneLoader, ShapesNeedExactlyOneKind) {
 TEST_F(SceneLoader, DuplicateNamesAreRefused) {
   expect_error(with("name: column", "name: wall_north"), 20,
                "environment[4].name: 'wall_north' is used twice");
+  // Exports name joints "<actor>:<joint>" and put cameras beside every node.
+  expect_error(with("name: waiter", "name: \"wait:er\""), 24, "actors[0].name: must not contain ':'");
+  expect_error(with("name: overview,", "name: column,"), 46,
+               "cameras[0].name: 'column' is taken (by another node of the export) or contains ':'");
+  expect_error(with("", "  - {name: overview, eye: [1, 1, 1], target: [0, 0, 1]}\n"), 47,
+               "cameras[1].name: 'overview' is taken");
+}
+
+TEST_F(SceneLoader, ACameraLooksSomewhere) {
+  expect_error(with("eye: [0, -6, 4], target: [0, 0, 1]", "eye: [0, 0, 1], target: [0, 0, 1]"), 46,
+               "cameras[0].target: is the eye: nothing to look at");
 }
 
 TEST_F(SceneLoader, StartOrGoalInCollisionNamesBothBodies) {
