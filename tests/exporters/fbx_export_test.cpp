@@ -48,8 +48,10 @@ double metres_per_unit(const aiScene& scene) {
   return cm_per_unit / 100.0;
 }
 
+using assimp_testing::BodyVertices;
 using assimp_testing::find_node;
 using assimp_testing::posed_nodes;
+using assimp_testing::skinned_vertices;
 
 // The largest distance [m, Eugene world] between assimp's joint world
 // positions and Eugene's forward kinematics at `frame`.
@@ -119,15 +121,10 @@ FileSkin file_skin(const aiScene& scene, const Walker& w) {
 std::vector<double> skinning_errors(const aiScene& scene, const Walker& w, const std::vector<int>& frames) {
   const FileSkin skin = file_skin(scene, w);
   if (skin.mesh == nullptr) return std::vector<double>(frames.size(), 1e9);
-  // Eugene's vertices by 0.1 mm cells.
-  const auto cell = [](const Vec3& p) {
-    return std::array<long, 3>{std::lround(p.x() * 1e4), std::lround(p.y() * 1e4), std::lround(p.z() * 1e4)};
-  };
-  std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
-  for (std::size_t i = 0; i < w.mesh.positions.size(); ++i) grid[cell(w.mesh.positions[i])].push_back(i);
+  const BodyVertices body(w.mesh);
   const aiMesh* mesh = skin.mesh;
   std::vector<std::size_t> pair(mesh->mNumVertices, SIZE_MAX);
-  std::set<std::array<long, 3>> seen;
+  std::set<BodyVertices::Cell> seen;
   const Eigen::Matrix3d normal_map = skin.rest_to_eugene.topLeftCorner<3, 3>();
   for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
     const Vec3 rest = (skin.rest_to_eugene *
@@ -135,28 +132,17 @@ std::vector<double> skinning_errors(const aiScene& scene, const Walker& w, const
                           .head<3>();
     const Vec3 normal =
         (normal_map * Vec3(mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z)).normalized();
-    double best_normal = 1e9;
-    const auto c = cell(rest);
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dz = -1; dz <= 1; ++dz)
-          if (const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz}); it != grid.end())
-            for (std::size_t i : it->second)
-              if (const double d = (w.mesh.normals[i] - normal).norm();
-                  (w.mesh.positions[i] - rest).norm() < 1e-4 && d < best_normal) {
-                pair[v] = i;
-                best_normal = d;
-              }
+    pair[v] = body.find(rest, normal, 1e-4);
     if (pair[v] == SIZE_MAX) {
       ADD_FAILURE() << "file vertex " << v << " at " << rest.transpose() << " is none of Eugene's";
       return std::vector<double>(frames.size(), 1e9);
     }
-    seen.insert(cell(w.mesh.positions[pair[v]]));
+    seen.insert(BodyVertices::cell(w.mesh.positions[pair[v]]));
   }
   // Blender keeps one of coinciding vertices with equal attributes, so count
   // positions, not vertices.
-  std::set<std::array<long, 3>> wanted;
-  for (const Vec3& p : w.mesh.positions) wanted.insert(cell(p));
+  std::set<BodyVertices::Cell> wanted;
+  for (const Vec3& p : w.mesh.positions) wanted.insert(BodyVertices::cell(p));
   EXPECT_EQ(seen, wanted) << "rest positions lost in the FBX";
 
   std::vector<double> worst;
@@ -164,14 +150,7 @@ std::vector<double> skinning_errors(const aiScene& scene, const Walker& w, const
     const std::vector<Vec3> expected =
         skin_positions(w.mesh, mocap::forward_kinematics(w.clip.skeleton, w.clip.frames[frame]));
     const std::map<std::string, aiMatrix4x4> world = posed_nodes(scene, static_cast<unsigned>(frame));
-    std::vector<aiVector3D> posed(mesh->mNumVertices, aiVector3D(0, 0, 0));
-    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
-      const aiBone* bone = mesh->mBones[b];
-      const aiMatrix4x4 matrix = world.at(bone->mName.C_Str()) * bone->mOffsetMatrix;
-      for (unsigned k = 0; k < bone->mNumWeights; ++k)
-        posed[bone->mWeights[k].mVertexId] +=
-            bone->mWeights[k].mWeight * (matrix * mesh->mVertices[bone->mWeights[k].mVertexId]);
-    }
+    const std::vector<aiVector3D> posed = skinned_vertices(*mesh, world);
     double error = 0.0;
     for (unsigned v = 0; v < mesh->mNumVertices; ++v)
       error = std::max(error, (to_eugene(posed[v], metres_per_unit(scene)) - expected[pair[v]]).norm());

@@ -96,8 +96,10 @@ void expect_valid(const fs::path& file) {
   std::printf("validator on %s: %d errors, %d warnings\n", file.filename().c_str(), v.errors, v.warnings);
 }
 
+using assimp_testing::BodyVertices;
 using assimp_testing::find_node;
 using assimp_testing::posed_nodes;
+using assimp_testing::skinned_vertices;
 
 // The largest distance [m, Eugene world] between the re-imported actor's
 // skinned vertices and Eugene's own (forward kinematics + linear blend
@@ -105,43 +107,16 @@ using assimp_testing::posed_nodes;
 double skinning_error(const aiScene& scene, const std::string& name, const Loaded& loaded, int frame) {
   const std::vector<Vec3> expected =
       skin_positions(loaded.mesh, mocap::forward_kinematics(loaded.clip.skeleton, loaded.clip.frames[frame]));
-  // Eugene's vertices by rounded rest position, to pair them with the file's.
-  std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
-  const auto cell = [](const Vec3& p) {
-    return std::array<long, 3>{std::lround(p.x() * 1e4), std::lround(p.y() * 1e4), std::lround(p.z() * 1e4)};
-  };
-  for (std::size_t i = 0; i < loaded.mesh.positions.size(); ++i)
-    grid[cell(loaded.mesh.positions[i])].push_back(i);
+  const BodyVertices body(loaded.mesh);
   const std::map<std::string, aiMatrix4x4> world = posed_nodes(scene, static_cast<unsigned>(frame));
   std::set<std::size_t> found;
   double worst = 0.0;
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh* mesh = scene.mMeshes[m];
     if (std::string(mesh->mName.C_Str()) != name + ":body") continue;
-    std::vector<aiVector3D> posed(mesh->mNumVertices, aiVector3D(0, 0, 0));
-    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
-      const aiBone* bone = mesh->mBones[b];
-      const aiMatrix4x4 skin = world.at(bone->mName.C_Str()) * bone->mOffsetMatrix;
-      for (unsigned w = 0; w < bone->mNumWeights; ++w)
-        posed[bone->mWeights[w].mVertexId] +=
-            bone->mWeights[w].mWeight * (skin * mesh->mVertices[bone->mWeights[w].mVertexId]);
-    }
+    const std::vector<aiVector3D> posed = skinned_vertices(*mesh, world);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      // Tubes touch at joints: the normal tells coinciding vertices apart.
-      const Vec3 rest = to_eugene(mesh->mVertices[v]), normal = to_eugene(mesh->mNormals[v]);
-      std::size_t best = SIZE_MAX;
-      double best_distance = 1.0;
-      const auto c = cell(rest);
-      for (long dx = -1; dx <= 1; ++dx)
-        for (long dy = -1; dy <= 1; ++dy)
-          for (long dz = -1; dz <= 1; ++dz)
-            if (const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz}); it != grid.end())
-              for (std::size_t i : it->second)
-                if (const double d = (loaded.mesh.normals[i] - normal).norm();
-                    (loaded.mesh.positions[i] - rest).norm() < 1e-5 && d < best_distance) {
-                  best = i;
-                  best_distance = d;
-                }
+      const std::size_t best = body.find(to_eugene(mesh->mVertices[v]), to_eugene(mesh->mNormals[v]), 1e-5);
       if (best == SIZE_MAX) {
         ADD_FAILURE() << "file vertex " << v << " is none of Eugene's";
         return 1e9;
