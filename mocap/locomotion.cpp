@@ -140,7 +140,10 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
   const Quat above_rotation(above_pelvis.rotation());
   const Quat above_inverse = above_rotation.conjugate();
 
-  Clip unlocked = result.clip;  // the blended motion, for its DESIGN §5 contacts
+  // The blended motion before locking, for its DESIGN §5 contacts (the
+  // result itself when nothing is locked).
+  Clip unlocked;
+  if (settings.foot_locking) unlocked = result.clip;
   BlendedSample blend;
   blend.resize(joints);
   WorldPose world;
@@ -174,7 +177,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     pose.rotations[roles.pelvis] = (above_inverse * pelvis_rotation).normalized();
     pose.translations[roles.pelvis] = above_pelvis.inverse() * pelvis_position;
 
-    unlocked.frames[f] = pose;
+    if (settings.foot_locking) unlocked.frames[f] = pose;
     if (settings.foot_locking) {
       world_pose(skeleton, pose, world);
       FootPlant plant;
@@ -234,7 +237,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
       }
     }
   }
-  result.design_contacts = detect_contacts(unlocked, roles);
+  result.design_contacts = detect_contacts(settings.foot_locking ? unlocked : result.clip, roles);
   return result;
 }
 
