@@ -10,6 +10,7 @@
 // forward-only Bézier curves, directed edges and samples linked by
 // construction. Counters: found (fraction of runs), nodes, edges.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -61,6 +62,43 @@ void BM_EugeneVisibilityPrm(benchmark::State& state) {
   state.counters["edges"] = edges / runs;
 }
 BENCHMARK(BM_EugeneVisibilityPrm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The success figure: one query per seed (learning until the goal is
+// reachable) on seeds 1..N within the scene's time budget; counters give how
+// many found a path and the learning time's median, p99 and largest.
+void BM_EugeneNarrowDoorsSeeds(benchmark::State& state) {
+  const int seeds = static_cast<int>(state.range(0));
+  std::vector<double> learning, nodes;
+  int found = 0;
+  std::string failed;
+  for (auto _ : state) {
+    learning.clear(), nodes.clear(), found = 0, failed.clear();
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const scenes::Scene s = scene(static_cast<std::uint64_t>(seed));
+      pipeline::PlannerSettings settings;
+      settings.learn_until_connected = true;
+      auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
+      auto outcome = planner->plan();
+      found += outcome->found;
+      if (!outcome->found) failed += " " + std::to_string(seed);
+      learning.push_back(outcome->timings.learning);
+      nodes.push_back(outcome->roadmap.nodes);
+    }
+  }
+  std::sort(learning.begin(), learning.end());
+  std::sort(nodes.begin(), nodes.end());
+  const auto quantile = [](const std::vector<double>& v, double p) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+  };
+  state.counters["found"] = found;
+  state.counters["seeds"] = seeds;
+  state.counters["learn_median_s"] = quantile(learning, 0.5);
+  state.counters["learn_p99_s"] = quantile(learning, 0.99);
+  state.counters["learn_max_s"] = learning.back();
+  state.counters["nodes_median"] = quantile(nodes, 0.5);
+  if (!failed.empty()) state.SetLabel("no path for seeds" + failed);
+}
+BENCHMARK(BM_EugeneNarrowDoorsSeeds)->Arg(100)->Unit(benchmark::kSecond)->Iterations(1);
 
 // SE(2) for the waiter, R³ and SO(2) for the tray's position and yaw.
 struct OmplProblem {

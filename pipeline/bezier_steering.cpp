@@ -71,10 +71,10 @@ double refine_peak(const Derivative& d, double lo, double hi) {
 }
 
 // The largest |κ| [1/m], infinite when the tangent reverses (a cusp: on a
-// straight cusp κ is 0 on both sides, so the tangents themselves are compared);
-// stops early once it exceeds `give_up` (the caller only needs to know the
-// bound is broken).
-double max_abs_curvature_of(const Derivative& d, double give_up) {
+// straight cusp κ is 0 on both sides, so the tangents themselves are
+// compared), by dense sampling refined around every sampled peak. The
+// steering search uses the exact test below instead; this measures a curve.
+double max_abs_curvature_of(const Derivative& d) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   std::array<double, kCurvatureSamples + 1> k{};
   Vec2 last_tangent = d.velocity(0.0);
@@ -84,7 +84,6 @@ double max_abs_curvature_of(const Derivative& d, double give_up) {
     if (!(tangent.dot(last_tangent) > 0)) return kInfinity;
     last_tangent = tangent;
     k[i] = d.abs_curvature(u);
-    if (!(k[i] <= give_up)) return kInfinity;
   }
   double peak = *std::max_element(k.begin(), k.end());
   // Every sampled local maximum may hide a narrower, higher peak beside it.
@@ -95,9 +94,16 @@ double max_abs_curvature_of(const Derivative& d, double give_up) {
     const double lo = std::max(0, i - 1) / static_cast<double>(kCurvatureSamples);
     const double hi = std::min(kCurvatureSamples, i + 1) / static_cast<double>(kCurvatureSamples);
     peak = std::max(peak, refine_peak(d, lo, hi));
-    if (peak > give_up) return kInfinity;
   }
   return peak;
+}
+
+// Length [m] over [lo, hi] of the parameter (5-point Gauss–Legendre).
+double arc_length(const Derivative& d, double lo, double hi) {
+  const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) sum += kGaussWeights[i] * d.velocity(mid + half * kGaussNodes[i]).norm();
+  return sum * half;
 }
 
 // Length [m] and bending energy ∫κ² ds [1/m] over [lo, hi] of the parameter.
@@ -111,31 +117,131 @@ Integrals integrate(const Derivative& d, double lo, double hi) {
   const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
   for (int i = 0; i < 5; ++i) {
     const double u = mid + half * kGaussNodes[i];
-    const double speed = d.velocity(u).norm();
+    const double speed2 = d.velocity(u).squaredNorm();
+    if (speed2 == 0.0) continue;
+    const double speed = std::sqrt(speed2);
+    const double numerator = (d.n2 * u + d.n1) * u + d.n0;
     sum.length += kGaussWeights[i] * speed;
-    if (speed > 0) {
-      const double k = d.curvature(u);
-      sum.bending += kGaussWeights[i] * k * k * speed;
-    }
+    sum.bending += kGaussWeights[i] * numerator * numerator / (speed2 * speed2 * speed);  // κ² · speed
   }
   sum.length *= half;
   sum.bending *= half;
   return sum;
 }
 
-Control control_points(const Pose2& from, const Pose2& to, double d0, double d1) {
-  const Vec2 p0(from.x, from.y), p3(to.x, to.y);
-  return {p0, p0 + d0 * Vec2(std::cos(from.theta), std::sin(from.theta)),
-          p3 - d1 * Vec2(std::cos(to.theta), std::sin(to.theta)), p3};
+// Whether the tangent turns back between samples: a cusp on a straight
+// curve, where κ stays 0 on both sides and only the tangents tell.
+bool reverses(const Derivative& d) {
+  Vec2 last = d.velocity(0.0);
+  for (int i = 1; i <= kCurvatureSamples; ++i) {
+    const Vec2 tangent = d.velocity(static_cast<double>(i) / kCurvatureSamples);
+    if (!(tangent.dot(last) > 0)) return true;
+    last = tangent;
+  }
+  return false;
 }
+
+// Polynomials on [0, 1] in Bernstein form: coefficient i of degree n
+// weighs C(n, i) u^i (1 - u)^(n - i).
+template <std::size_t N>
+using Bernstein = std::array<double, N>;  // degree N - 1
+
+constexpr double binomial(int n, int k) {
+  double c = 1;
+  for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+  return c;
+}
+
+// Weight of coefficients i and j in coefficient i + j of a product of
+// Bernstein polynomials of degrees M - 1 and N - 1.
+template <std::size_t M, std::size_t N>
+constexpr std::array<std::array<double, N>, M> product_weights() {
+  constexpr int m = M - 1, n = N - 1;
+  std::array<std::array<double, N>, M> w{};
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; j <= n; ++j) w[i][j] = binomial(m, i) * binomial(n, j) / binomial(m + n, i + j);
+  return w;
+}
+
+// The product of two polynomials, each in Bernstein form of its degree;
+// `times(i, j)` multiplies their coefficients i and j (scalars, or vectors
+// by a dot or cross product).
+template <std::size_t M, std::size_t N, class Times>
+Bernstein<M + N - 1> bernstein_product(Times times) {
+  static constexpr auto kWeights = product_weights<M, N>();
+  Bernstein<M + N - 1> c{};
+  for (std::size_t i = 0; i < M; ++i)
+    for (std::size_t j = 0; j < N; ++j) c[i + j] += kWeights[i][j] * times(i, j);
+  return c;
+}
+
+// Whether a polynomial is positive on all of [0, 1]: all coefficients
+// positive proves it; an end coefficient (the value there) not positive
+// disproves it; otherwise the halves are examined (de Casteljau). Undecided
+// at `depth` 0, where the polynomial is within rounding of zero, counts as
+// not positive.
+template <std::size_t N>
+bool positive_on_unit_interval(const Bernstein<N>& c, int depth) {
+  if (std::all_of(c.begin(), c.end(), [](double v) { return v > 0; })) return true;
+  if (!(c.front() > 0) || !(c.back() > 0) || depth == 0) return false;
+  Bernstein<N> left, right, work = c;
+  for (std::size_t level = 0; level < N; ++level) {
+    left[level] = work[0];
+    right[N - 1 - level] = work[N - 1 - level];
+    for (std::size_t i = 0; i + 1 < N - level; ++i) work[i] = 0.5 * (work[i] + work[i + 1]);
+  }
+  return positive_on_unit_interval(left, depth - 1) && positive_on_unit_interval(right, depth - 1);
+}
+
+// Whether |κ| < κ_max along the whole curve, exactly (up to rounding)
+// rather than by sampling: with B' × B'' = N(u) and |B'|² = S(u),
+// |κ| = |N| / S^(3/2) < κ_max wherever κ_max² S³ − N² > 0, a degree-12
+// polynomial. A cusp (S = 0) makes it non-positive, so forward-only holds too.
+bool curvature_polynomial_positive(const Control& p, double kappa_max) {
+  const std::array<Vec2, 3> velocity = {3 * (p[1] - p[0]), 3 * (p[2] - p[1]), 3 * (p[3] - p[2])};
+  const std::array<Vec2, 2> acceleration = {2 * (velocity[1] - velocity[0]), 2 * (velocity[2] - velocity[1])};
+  const auto speed2 = bernstein_product<3, 3>([&](int i, int j) { return velocity[i].dot(velocity[j]); });
+  const auto numerator =
+      bernstein_product<3, 2>([&](int i, int j) { return cross(velocity[i], acceleration[j]); });
+  const auto speed4 = bernstein_product<5, 5>([&](int i, int j) { return speed2[i] * speed2[j]; });
+  const auto speed6 = bernstein_product<9, 5>([&](int i, int j) { return speed4[i] * speed2[j]; });
+  const auto numerator2 = bernstein_product<4, 4>([&](int i, int j) { return numerator[i] * numerator[j]; });
+  const auto numerator2_12 = bernstein_product<7, 7>([&](int i, int) { return numerator2[i]; });
+  Bernstein<13> margin;
+  for (int k = 0; k < 13; ++k) margin[k] = kappa_max * kappa_max * speed6[k] - numerator2_12[k];
+  constexpr int kDepth = 20;  // intervals of 1e-6 in the parameter
+  return positive_on_unit_interval(margin, kDepth);
+}
+
+// A curve's ends: positions [m, world] and unit headings, so that the search
+// builds its control points without trigonometry.
+struct Ends {
+  Vec2 p0, h0, p3, h3;
+  Ends(const Pose2& from, const Pose2& to)
+      : p0(from.x, from.y),
+        h0(std::cos(from.theta), std::sin(from.theta)),
+        p3(to.x, to.y),
+        h3(std::cos(to.theta), std::sin(to.theta)) {}
+  Control control_points(double d0, double d1) const { return {p0, p0 + d0 * h0, p3 - d1 * h3, p3}; }
+};
 
 // The search's objective [m], or infinity when the curvature bound is broken.
 double cost(const Control& p, const BezierSettings& settings) {
   const Derivative d(p);
-  if (max_abs_curvature_of(d, settings.kappa_max) > settings.kappa_max) {
+  // The ends first: most candidates of the search that fail, fail there
+  // (a short control arm bends the curve sharply at its end).
+  const double kappa2 = settings.kappa_max * settings.kappa_max;
+  for (const double u : {0.0, 1.0}) {
+    const double speed2 = d.velocity(u).squaredNorm(), numerator = (d.n2 * u + d.n1) * u + d.n0;
+    if (!(numerator * numerator < kappa2 * speed2 * speed2 * speed2))
+      return std::numeric_limits<double>::infinity();
+  }
+  if (!curvature_polynomial_positive(p, settings.kappa_max) || reverses(d)) {
     return std::numeric_limits<double>::infinity();
   }
-  constexpr int kCostPieces = 8;
+  // Four pieces rank candidates as well as finer ones: the integrands are
+  // smooth wherever the curvature bound holds.
+  constexpr int kCostPieces = 4;
   Integrals total;
   for (int i = 0; i < kCostPieces; ++i) {
     const Integrals piece =
@@ -161,9 +267,10 @@ std::string BezierSettings::validate() const {
 BezierCurve::BezierCurve(const std::array<Vec2, 4>& control, double heading_at_rest)
     : control_(control), heading_at_rest_(core::wrap_angle(heading_at_rest)) {
   cumulative_.resize(kPieces + 1, 0.0);
+  const Derivative derivative(control_);
   for (int i = 0; i < kPieces; ++i) {
     const double lo = static_cast<double>(i) / kPieces, hi = static_cast<double>(i + 1) / kPieces;
-    cumulative_[i + 1] = cumulative_[i] + integrate(Derivative(control_), lo, hi).length;
+    cumulative_[i + 1] = cumulative_[i] + arc_length(derivative, lo, hi);
   }
   length_ = cumulative_.back();
 }
@@ -195,7 +302,7 @@ double BezierCurve::parameter_at_length(double s) const {
   // Newton on the arc length within the piece, kept inside a shrinking bracket.
   double u = lo + (hi - lo) * target / (cumulative_[piece + 1] - cumulative_[piece]);
   for (int iteration = 0; iteration < 30; ++iteration) {
-    const double f = integrate(derivative, base, u).length - target;
+    const double f = arc_length(derivative, base, u) - target;
     if (std::abs(f) < 1e-13) break;
     (f > 0 ? hi : lo) = u;
     const double speed = derivative.velocity(u).norm();
@@ -218,7 +325,12 @@ std::vector<CurvePoint> BezierCurve::sample(double resolution) const {
 
 double BezierCurve::max_abs_curvature() const {
   if (length_ == 0.0) return 0.0;
-  return max_abs_curvature_of(Derivative(control_), std::numeric_limits<double>::infinity());
+  return max_abs_curvature_of(Derivative(control_));
+}
+
+bool BezierCurve::within_curvature_bound(double kappa_max) const {
+  if (length_ == 0.0) return true;
+  return curvature_polynomial_positive(control_, kappa_max) && !reverses(Derivative(control_));
 }
 
 std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, const BezierSettings& settings) {
@@ -233,12 +345,15 @@ std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, cons
   // back on the spot (chord 0) still has room for a loop.
   const double scale = chord + 1 / settings.kappa_max;
   const double step = std::pow(kGridHigh / kGridLow, 1.0 / (kGridSize - 1));
+  const Ends ends(from, to);
   double best_cost = std::numeric_limits<double>::infinity();
   double best_d0 = 0, best_d1 = 0;
+  std::array<double, kGridSize> grid;
+  for (int i = 0; i < kGridSize; ++i) grid[i] = scale * kGridLow * std::pow(step, i);
   for (int i = 0; i < kGridSize; ++i) {
     for (int j = 0; j < kGridSize; ++j) {
-      const double d0 = scale * kGridLow * std::pow(step, i), d1 = scale * kGridLow * std::pow(step, j);
-      const double c = cost(control_points(from, to, d0, d1), settings);
+      const double d0 = grid[i], d1 = grid[j];
+      const double c = cost(ends.control_points(d0, d1), settings);
       if (c < best_cost) best_cost = c, best_d0 = d0, best_d1 = d1;
     }
   }
@@ -251,7 +366,7 @@ std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, cons
     bool improved = false;
     for (const auto& [f0, f1] :
          {std::pair{factor, 1.0}, {1 / factor, 1.0}, {1.0, factor}, {1.0, 1 / factor}}) {
-      const double c = cost(control_points(from, to, best_d0 * f0, best_d1 * f1), settings);
+      const double c = cost(ends.control_points(best_d0 * f0, best_d1 * f1), settings);
       if (c < best_cost) {
         best_cost = c, best_d0 *= f0, best_d1 *= f1;
         improved = true;
@@ -259,7 +374,7 @@ std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, cons
     }
     if (!improved) factor = std::sqrt(factor);
   }
-  return BezierCurve(control_points(from, to, best_d0, best_d1), from.theta);
+  return BezierCurve(ends.control_points(best_d0, best_d1), from.theta);
 }
 
 }  // namespace eugene::pipeline

@@ -9,7 +9,8 @@
 // the tangent never vanishes (no cusp) — which a finite curvature bound
 // implies. d0 and d1 are searched (a log-spaced grid refined by pattern
 // search) to minimise length + bending_weight · ∫κ² ds / κ_max² among the
-// curves whose |curvature| stays within κ_max; when none does, there is no
+// curves whose |curvature| stays below κ_max (an exact polynomial test, see
+// within_curvature_bound); when none does, there is no
 // local path and steer_bezier says so with an empty optional.
 
 #include <array>
@@ -60,6 +61,10 @@ class BezierCurve {
   // Largest |curvature| [1/m] over the curve, located by dense sampling and
   // refined by golden-section search around the peaks.
   double max_abs_curvature() const;
+  // Whether |curvature| < kappa_max [1/m] everywhere and the tangent never
+  // reverses, decided exactly (up to rounding) on a polynomial instead of by
+  // sampling: the test the steering search applies to its candidates.
+  bool within_curvature_bound(double kappa_max) const;
 
  private:
   std::array<core::Vec2, 4> control_;

@@ -229,8 +229,9 @@ core::Result<PlanOutcome> Planner::plan() {
     if (m.settings.learn_until_connected) until = std::pair{m.start_node, m.goal_node};
     // Visibility stops at coverage of the undirected kind; while start and
     // goal share a component without a forward-only route between them,
-    // learning resumes (cycle nodes add such routes).
-    for (int round = 0; round < m.settings.learning_rounds; ++round) {
+    // learning resumes (cycle nodes add such routes): for a reusable roadmap
+    // `learning_rounds` times, for a single query until the time budget.
+    for (int round = 0; m.settings.learn_until_connected || round < m.settings.learning_rounds; ++round) {
       core::Rng rng = core::Rng::stream(scene.seed, "plan", static_cast<int>(nodes_before + 7919 * round));
       const LearnReport report = prm.learn(rng, deadline, until);
       outcome.learning.samples += report.samples;

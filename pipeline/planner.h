@@ -36,7 +36,8 @@ struct PlannerSettings {
   double cycle_ratio = 3.0;
   int shortcut_rounds = 80;  // random waypoint pairs tried
   // Learning passes (each until stop_after useless samples) while the start
-  // and goal share a component but no forward-only route joins them.
+  // and goal share a component but no forward-only route joins them; with
+  // learn_until_connected, passes go on until the time budget instead.
   int learning_rounds = 4;
   // Stop learning as soon as the goal is reachable from the start (a single
   // query) instead of at the Visibility PRM criterion (a reusable roadmap).

@@ -81,6 +81,32 @@ TEST(BezierSteering, RandomCurvesEndExactlyGoForwardAndRespectTheBound) {
   EXPECT_GT(found, 100);
 }
 
+// The search's exact test against the curve's sampled and refined maximum:
+// they agree on every random control polygon except where the maximum is
+// within a part in 10^6 of the bound (rounding), and cusps fail both.
+TEST(BezierSteering, ExactCurvatureTestAgreesWithTheMeasuredMaximum) {
+  core::Rng rng(20261223);
+  int within = 0, beyond = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::array<Vec2, 4> control;
+    for (Vec2& p : control) p = Vec2(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+    const BezierCurve curve(control);
+    const double peak = curve.max_abs_curvature();
+    const double kappa_max = rng.uniform(0.3, 6.0);
+    if (std::abs(peak - kappa_max) < 1e-6 * kappa_max) continue;
+    const bool below = peak < kappa_max;
+    EXPECT_EQ(curve.within_curvature_bound(kappa_max), below)
+        << "polygon " << i << ": measured peak " << peak << ", bound " << kappa_max;
+    (below ? within : beyond) += 1;
+  }
+  // Both verdicts are exercised.
+  EXPECT_GT(within, 1000);
+  EXPECT_GT(beyond, 1000);
+  // A straight cusp (the curve runs out and back along X) has κ = 0 but reverses.
+  const BezierCurve cusp({Vec2(0, 0), Vec2(2, 0), Vec2(-2, 0), Vec2(-1, 0)});
+  EXPECT_FALSE(cusp.within_curvature_bound(100.0));
+}
+
 TEST(BezierSteering, GoalsAheadAlwaysHaveAPath) {
   core::Rng rng(7);
   const BezierSettings settings{.kappa_max = 2.0};
