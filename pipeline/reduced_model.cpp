@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "scenes/collision_world.h"
+#include "scenes/floor_footprint.h"
 
 namespace eugene::pipeline {
 namespace {
@@ -83,6 +84,15 @@ struct ReducedModel::Impl {
   std::vector<ReachModel> reach;
   ModelSettings settings;
   scenes::CollisionWorld world;
+  // The actors' cylinders are checked on the environment's floor footprint
+  // (one per distinct actor height) and, for the bodies it does not slice,
+  // on a world of those alone: the cylinder check is the planner's most
+  // frequent query, and GJK against every nearby mesh triangle dominated it.
+  std::vector<scenes::FloorFootprint> footprints;
+  std::vector<int> footprint_of_actor;
+  scenes::CollisionWorld unsliced;
+
+  std::optional<std::string_view> actor_hit(int actor, const Pose2& base, int variant);
   // [0] nominal geometry, [1] inflated by the collision margin.
   std::array<std::vector<scenes::Probe>, 2> actor_probes, part_probes;
   std::vector<int> carriers;
@@ -90,6 +100,16 @@ struct ReducedModel::Impl {
   Vec3 bounds_min, bounds_max;
   double object_radius = 0.0;
 };
+
+std::optional<std::string_view> ReducedModel::Impl::actor_hit(int actor, const Pose2& base, int variant) {
+  const scenes::Actor& a = scene.actors[actor];
+  const double radius = a.radius + (variant == 1 ? settings.collision_margin : 0.0);
+  if (auto body = footprints[footprint_of_actor[actor]].disc_hits(core::Vec2(base.x, base.y), radius)) {
+    return scene.environment[*body].name;
+  }
+  if (unsliced.size() == 0) return std::nullopt;
+  return unsliced.collides(actor_probes[variant][actor], cylinder_pose(base, a.height));
+}
 
 ReducedModel::ReducedModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ReducedModel::ReducedModel(ReducedModel&&) noexcept = default;
@@ -113,8 +133,38 @@ core::Result<ReducedModel> ReducedModel::make(const scenes::Scene& scene, std::v
     return core::fail(core::ErrorCode::kBadInput, "reduced model: object has no parts");
   auto world = scenes::CollisionWorld::build(scene.environment);
   if (!world) return std::unexpected(world.error());
-  auto impl = std::make_unique<Impl>(
-      Impl{scene, std::move(reach), settings, std::move(*world), {}, {}, {}, {}, {}, {}, 0.0});
+  std::vector<scenes::FloorFootprint> footprints;
+  std::vector<int> footprint_of_actor;
+  std::vector<double> heights;
+  for (const scenes::Actor& actor : scene.actors) {
+    auto known = std::find(heights.begin(), heights.end(), actor.height);
+    if (known == heights.end()) {
+      heights.push_back(actor.height);
+      footprints.push_back(scenes::FloorFootprint::build(scene.environment, 0.0, actor.height));
+      known = heights.end() - 1;
+    }
+    footprint_of_actor.push_back(static_cast<int>(known - heights.begin()));
+  }
+  std::vector<scenes::Body> unsliced_bodies;
+  if (!footprints.empty()) {
+    for (std::size_t b : footprints.front().not_sliced()) unsliced_bodies.push_back(scene.environment[b]);
+  }
+  auto unsliced = scenes::CollisionWorld::build(std::move(unsliced_bodies));
+  if (!unsliced) return std::unexpected(unsliced.error());
+  auto impl = std::make_unique<Impl>(Impl{scene,
+                                          std::move(reach),
+                                          settings,
+                                          std::move(*world),
+                                          std::move(footprints),
+                                          std::move(footprint_of_actor),
+                                          std::move(*unsliced),
+                                          {},
+                                          {},
+                                          {},
+                                          {},
+                                          {},
+                                          {},
+                                          0.0});
 
   for (int variant = 0; variant < 2; ++variant) {
     const double margin = variant == 0 ? 0.0 : settings.collision_margin;
@@ -206,8 +256,7 @@ std::optional<Contact> ReducedModel::collision(const Configuration& q, bool with
   const double margin = with_margin ? m.settings.collision_margin : 0.0;
   const auto& actors = m.scene.actors;
   for (std::size_t a = 0; a < actors.size(); ++a) {
-    if (auto hit =
-            m.world.collides(m.actor_probes[variant][a], cylinder_pose(q.actors[a], actors[a].height))) {
+    if (auto hit = m.actor_hit(static_cast<int>(a), q.actors[a], variant)) {
       return Contact{actors[a].name, std::string(*hit)};
     }
   }
@@ -240,9 +289,7 @@ std::optional<Contact> ReducedModel::collision(const Configuration& q, bool with
 }
 
 bool ReducedModel::actor_collides(int actor, const Pose2& base) {
-  return impl_->world
-      .collides(impl_->actor_probes[1][actor], cylinder_pose(base, impl_->scene.actors[actor].height))
-      .has_value();
+  return impl_->actor_hit(actor, base, 1).has_value();
 }
 
 std::optional<LinkBreak> ReducedModel::link_break(const Configuration& q) const {
