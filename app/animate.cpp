@@ -108,7 +108,8 @@ nlohmann::ordered_json report_json(const SceneJob& job, const pipeline::RunResul
             {"edges", run.plan.roadmap.edges}}},
           // The rows of the thesis' Tables 4.2-4.6.
           {"timings_s",
-           {{"roadmap_learning", s.roadmap_learning},
+           {{"roadmap_load", s.roadmap_load},
+            {"roadmap_learning", s.roadmap_learning},
             {"path", s.path},
             {"trajectory", s.trajectory},
             {"locomotion", s.locomotion},
@@ -317,10 +318,11 @@ core::Result<int> run_animate(const Argv& argv) {
                 run->tries == 1 ? "y" : "ies", run->tuning.colliding_frames_before,
                 run->tuning.colliding_frames_after, dir.c_str());
     std::printf(
-        "roadmap %.3f s (%s), path %.4f s, trajectory %.4f s, locomotion %.4f s, manipulation %.4f s, "
+        "roadmap load %.4f s, learning %.3f s (%s), path %.4f s, trajectory %.4f s, locomotion %.4f s, "
+        "manipulation %.4f s, "
         "residual collisions %.4f s, export %.4f s\n",
-        s.roadmap_learning, run->plan.roadmap_note.c_str(), s.path, s.trajectory, s.locomotion,
-        s.manipulation, s.residual_collisions, export_seconds);
+        s.roadmap_load, s.roadmap_learning, run->plan.roadmap_note.c_str(), s.path, s.trajectory,
+        s.locomotion, s.manipulation, s.residual_collisions, export_seconds);
   }
   return 0;
 }

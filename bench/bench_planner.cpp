@@ -25,6 +25,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include "bench/furniture.h"
 #include "pipeline/planner.h"
 #include "scenes/scene_loader.h"
 #include "tests/pipeline/planning_scene_yaml.h"
@@ -62,6 +63,201 @@ void BM_EugeneVisibilityPrm(benchmark::State& state) {
   state.counters["edges"] = edges / runs;
 }
 BENCHMARK(BM_EugeneVisibilityPrm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// A furnished flat of 10 × 7 m: a living room (west), a kitchen (north-east)
+// and a bedroom (south-east), each east room entered from the living room by
+// a 0.9 m door; walls are boxes, the 16 pieces of furniture meshes of ~25k
+// triangles in all. A waiter carries a tray kept horizontal between rooms.
+struct Task {
+  const char* name;
+  double start[3], goal[3];  // waiter (x [m], y [m], heading [deg]); the tray is held 0.4 m ahead at 1 m
+};
+constexpr Task kTasks[] = {
+    {"kitchen_to_bedroom", {2.2, 2.0, 180}, {2.4, -1.4, 0}},
+    {"bedroom_to_kitchen", {2.4, -1.4, 180}, {2.2, 2.0, 0}},
+    {"living_to_bedroom", {-3.5, -1.6, 0}, {2.4, -1.4, 0}},
+    {"bedroom_to_living", {2.4, -1.4, 180}, {-3.5, 1.6, 180}},
+    {"kitchen_to_living", {2.2, 2.0, 180}, {-3.5, -1.6, 180}},
+    {"living_to_kitchen", {-3.5, 1.6, 0}, {2.2, 2.0, 0}},
+};
+
+std::string apartment_yaml(const Task& task, int stop_after) {
+  const auto pose = [](const double p[3]) {
+    return "[" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + "]";
+  };
+  const auto tray = [](const double p[3]) {
+    const double heading = p[2] * core::kPi / 180;
+    return "{position: [" + std::to_string(p[0] + 0.4 * std::cos(heading)) + ", " +
+           std::to_string(p[1] + 0.4 * std::sin(heading)) + ", 1.0], rpy: [0, 0, " + std::to_string(p[2]) +
+           "]}";
+  };
+  return "format: eugene-scene/1\n"
+         "name: apartment\n"
+         "seed: 1\n"
+         "environment:\n"
+         "  - {name: outer_south, box: {size: [10.2, 0.1, 2.5]}, pose: {position: [0, -3.55, 1.25]}}\n"
+         "  - {name: outer_north, box: {size: [10.2, 0.1, 2.5]}, pose: {position: [0, 3.55, 1.25]}}\n"
+         "  - {name: outer_west, box: {size: [0.1, 7.2, 2.5]}, pose: {position: [-5.05, 0, 1.25]}}\n"
+         "  - {name: outer_east, box: {size: [0.1, 7.2, 2.5]}, pose: {position: [5.05, 0, 1.25]}}\n"
+         // x = 0: doors at y in [1.3, 2.2] (kitchen) and [-2.2, -1.3] (bedroom).
+         "  - {name: inner_north, box: {size: [0.1, 1.3, 2.5]}, pose: {position: [0, 2.85, 1.25]}}\n"
+         "  - {name: inner_middle, box: {size: [0.1, 2.6, 2.5]}, pose: {position: [0, 0, 1.25]}}\n"
+         "  - {name: inner_south, box: {size: [0.1, 1.3, 2.5]}, pose: {position: [0, -2.85, 1.25]}}\n"
+         "  - {name: kitchen_bedroom, box: {size: [5.0, 0.1, 2.5]}, pose: {position: [2.5, 0, 1.25]}}\n"
+         "actors:\n"
+         "  - {name: waiter, motion_library: motion, radius: 0.3, height: 1.75, start: " +
+         pose(task.start) + ", goal: " + pose(task.goal) +
+         "}\n"
+         "object:\n"
+         "  name: tray\n"
+         "  parts:\n"
+         "    - {name: board, box: {size: [0.4, 0.3, 0.02]}}\n"
+         "  start: " +
+         tray(task.start) + "\n  goal: " + tray(task.goal) +
+         "\n"
+         "  constraints: [keep_horizontal]\n"
+         "  grasps:\n"
+         "    - {actor: waiter, hand: left, frame: {position: [-0.1, 0.15, 0]}}\n"
+         "    - {actor: waiter, hand: right, frame: {position: [-0.1, -0.15, 0]}}\n"
+         "planning:\n"
+         "  stop_after: " +
+         std::to_string(stop_after) +
+         "\n"
+         "  time_budget: 60\n"
+         "  resolution: 0.02\n";
+}
+
+// The furniture: (kind of bench/furniture.h, x, y, yaw) per piece.
+std::vector<scenes::Body> apartment_furniture(double detail) {
+  struct Piece {
+    int kind;
+    double x, y, yaw;
+  };
+  constexpr double kHalf = core::kPi / 2;
+  constexpr Piece kPieces[] = {// living room
+                               {1, -4.75, 1.5, kHalf},
+                               {1, -2.5, 3.25, 0.0},
+                               {0, -3.0, 0.0, 0.0},
+                               {2, -3.0, 0.8, 0.0},
+                               {2, -3.0, -0.8, core::kPi},
+                               {3, -4.6, -3.1, 0.0},
+                               {3, -0.5, 3.1, 0.0},
+                               {1, -2.0, -3.25, core::kPi},
+                               // kitchen
+                               {1, 4.75, 2.2, -kHalf},
+                               {0, 4.0, 0.8, 0.0},
+                               {2, 3.4, 0.8, kHalf},
+                               {3, 0.5, 3.1, 0.0},
+                               // bedroom
+                               {0, 3.8, -2.7, 0.0},
+                               {1, 1.5, -3.25, core::kPi},
+                               {2, 1.6, -0.5, 0.0},
+                               {3, 4.6, -0.4, 0.0}};
+  core::Rng rng = core::Rng::stream(1, "bench-apartment");
+  std::vector<scenes::Body> bodies;
+  for (const Piece& piece : kPieces) {
+    core::Transform pose(Eigen::AngleAxisd(piece.yaw, core::Vec3::UnitZ()));
+    pose.translation() = core::Vec3(piece.x, piece.y, 0.0);
+    bodies.push_back(
+        {"piece" + std::to_string(bodies.size()), bench::furniture(piece.kind, pose, detail, rng)});
+  }
+  return bodies;
+}
+
+std::size_t triangle_count(const std::vector<scenes::Body>& bodies) {
+  std::size_t count = 0;
+  for (const auto& b : bodies) count += std::get<scenes::TriangleMesh>(b.shape).triangles.size();
+  return count;
+}
+
+constexpr std::size_t kApartmentTriangles = 25000;
+
+const std::vector<scenes::Body>& furniture_of_25k_triangles() {
+  static const std::vector<scenes::Body> bodies = [] {
+    double best = 1.0;
+    std::size_t best_error = SIZE_MAX;
+    for (double detail = 1.0; detail <= 12.0; detail += 0.125) {
+      const std::size_t n = triangle_count(apartment_furniture(detail));
+      const std::size_t error = n > kApartmentTriangles ? n - kApartmentTriangles : kApartmentTriangles - n;
+      if (error < best_error) best_error = error, best = detail;
+    }
+    return apartment_furniture(best);
+  }();
+  return bodies;
+}
+
+scenes::Scene apartment(const Task& task, int stop_after = 60) {
+  const auto dir = std::filesystem::temp_directory_path() / "eugene_bench_apartment";
+  std::filesystem::create_directories(dir / "motion");
+  auto s = scenes::parse_scene(apartment_yaml(task, stop_after), dir / "scene.yaml");
+  if (!s) std::abort();
+  for (const auto& body : furniture_of_25k_triangles()) s->environment.push_back(body);
+  return *s;
+}
+
+// Learning the apartment's roadmap: to the Visibility PRM stop rule (a
+// reusable roadmap, arg 0) or until the first task is connected (arg 1).
+void BM_EugeneApartmentLearning(benchmark::State& state) {
+  furniture_of_25k_triangles();  // built before timing
+  int found = 0, runs = 0;
+  double nodes = 0, samples = 0;
+  for (auto _ : state) {
+    scenes::Scene s = apartment(kTasks[0]);
+    s.seed = static_cast<std::uint64_t>(runs + 1);
+    pipeline::PlannerSettings settings;
+    settings.learn_until_connected = state.range(0) != 0;
+    auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
+    auto outcome = planner->plan();
+    found += outcome->found;
+    nodes += outcome->roadmap.nodes;
+    samples += outcome->learning.samples;
+    ++runs;
+  }
+  state.counters["found"] = static_cast<double>(found) / runs;
+  state.counters["nodes"] = nodes / runs;
+  state.counters["samples"] = samples / runs;
+  state.SetLabel(std::to_string(triangle_count(furniture_of_25k_triangles())) + " mesh triangles");
+}
+BENCHMARK(BM_EugeneApartmentLearning)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Queries on a roadmap learnt once (stop rule) and loaded from its file, the
+// use `eugene animate --roadmap` makes of it: each of the six tasks linked,
+// searched (A*) and shortcut, timed without the file's reading and writing.
+void BM_EugeneApartmentQuery(benchmark::State& state) {
+  const auto dir = std::filesystem::temp_directory_path() / "eugene_bench_apartment";
+  const auto learnt = dir / "learnt.roadmap", file = dir / "query.roadmap";
+  {
+    pipeline::PlannerSettings settings;
+    settings.roadmap_file = learnt;
+    std::filesystem::remove(learnt);
+    const scenes::Scene s = apartment(kTasks[0]);
+    auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
+    if (!planner || !planner->plan()) std::abort();
+  }
+  std::vector<double> seconds;
+  int found = 0, queries = 0;
+  for (auto _ : state) {
+    const Task& task = kTasks[queries % std::size(kTasks)];
+    scenes::Scene s = apartment(task);
+    s.seed = static_cast<std::uint64_t>(queries + 1);
+    pipeline::PlannerSettings settings;
+    settings.roadmap_file = file;
+    settings.learn_until_connected = true;
+    std::filesystem::copy_file(learnt, file, std::filesystem::copy_options::overwrite_existing);
+    auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
+    auto outcome = planner->plan();
+    const auto& t = outcome->timings;
+    seconds.push_back(t.learning + t.query + t.shortcut);
+    state.SetIterationTime(seconds.back());
+    found += outcome->found && outcome->roadmap_note == "loaded";
+    ++queries;
+  }
+  std::sort(seconds.begin(), seconds.end());
+  state.counters["found"] = static_cast<double>(found) / queries;
+  state.counters["median_ms"] = 1e3 * seconds[seconds.size() / 2];
+  state.counters["p99_ms"] = 1e3 * seconds[std::min(seconds.size() - 1, seconds.size() * 99 / 100)];
+}
+BENCHMARK(BM_EugeneApartmentQuery)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(120);
 
 // The success figure: one query per seed (learning until the goal is
 // reachable) on seeds 1..N within the scene's time budget; counters give how

@@ -130,11 +130,15 @@ Integrals integrate(const Derivative& d, double lo, double hi) {
 }
 
 // Whether the tangent turns back between samples: a cusp on a straight
-// curve, where κ stays 0 on both sides and only the tangents tell.
+// curve, where κ stays 0 on both sides and only the tangents tell. Other
+// cusps already fail the curvature test, and a straight one flips the
+// tangent, so a coarse scan finds it unless the curve turned back twice
+// within 1/16 of its parameter.
 bool reverses(const Derivative& d) {
+  constexpr int kSamples = 16;
   Vec2 last = d.velocity(0.0);
-  for (int i = 1; i <= kCurvatureSamples; ++i) {
-    const Vec2 tangent = d.velocity(static_cast<double>(i) / kCurvatureSamples);
+  for (int i = 1; i <= kSamples; ++i) {
+    const Vec2 tangent = d.velocity(static_cast<double>(i) / kSamples);
     if (!(tangent.dot(last) > 0)) return true;
     last = tangent;
   }

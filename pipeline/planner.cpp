@@ -218,6 +218,8 @@ core::Result<PlanOutcome> Planner::plan() {
   } else {
     outcome.roadmap_note = "learnt";
   }
+  outcome.timings.load = seconds_since(t0);
+  const auto t_learning = Clock::now();
 
   VisibilityPrm prm(m.model, m.roadmap, m.learn);
   const int nodes_before = static_cast<int>(m.roadmap.nodes().size());
@@ -242,7 +244,7 @@ core::Result<PlanOutcome> Planner::plan() {
       if (m.roadmap.weak_component(m.start_node) != m.roadmap.weak_component(m.goal_node)) break;
     }
   }
-  outcome.timings.learning = seconds_since(t0);
+  outcome.timings.learning = seconds_since(t_learning);
 
   m.search(outcome, {});
   if (!outcome.found)

@@ -55,8 +55,11 @@ struct PlannedPath {
   double cost = 0.0;                     // [m] Σ piece costs
 };
 
-struct StageTimings {  // [s] wall clock, for reports only
-  double learning = 0.0, query = 0.0, shortcut = 0.0;
+struct StageTimings {     // [s] wall clock, for reports only
+  double load = 0.0;      // reading a roadmap file
+  double learning = 0.0;  // linking start and goal, and any learning
+  double query = 0.0;     // A*
+  double shortcut = 0.0;
 };
 
 struct PlanOutcome {

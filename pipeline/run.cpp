@@ -33,6 +33,7 @@ core::Result<RunResult> run(const scenes::Scene& scene, const Cast& cast,
     if (!outcome) return std::unexpected(outcome.error());
     result.tries = attempt;
     result.plan = std::move(*outcome);
+    result.seconds.roadmap_load += result.plan.timings.load;
     result.seconds.roadmap_learning += result.plan.timings.learning;
     result.seconds.path += result.plan.timings.query + result.plan.timings.shortcut;
     if (!result.plan.found) {

@@ -22,10 +22,11 @@ namespace eugene::pipeline {
 // [s] wall clock per stage, summed over the tries, in the rows of the
 // thesis' Tables 4.2–4.6. For reports only.
 struct RunSeconds {
-  double roadmap_learning = 0.0, path = 0.0, trajectory = 0.0, locomotion = 0.0, manipulation = 0.0,
-         residual_collisions = 0.0;
+  double roadmap_load = 0.0, roadmap_learning = 0.0, path = 0.0, trajectory = 0.0, locomotion = 0.0,
+         manipulation = 0.0, residual_collisions = 0.0;
   double total() const {
-    return roadmap_learning + path + trajectory + locomotion + manipulation + residual_collisions;
+    return roadmap_load + roadmap_learning + path + trajectory + locomotion + manipulation +
+           residual_collisions;
   }
 };
 
