@@ -11,6 +11,7 @@
 // construction. Counters: found (fraction of runs), nodes, edges.
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -345,6 +346,10 @@ OmplProblem ompl_problem(const scenes::Scene& s) {
     (*state)[5] = q.object_position.z();
     (*state)[6] = pipeline::yaw_of(q.object_rotation);
   }
+  // A heading of 180° read from the scene may lie a rounding error above
+  // OMPL's [-pi, pi) range.
+  space->enforceBounds(start.get());
+  space->enforceBounds(goal.get());
   problem.setup->setStartAndGoalStates(start, goal);
   return problem;
 }
@@ -354,23 +359,40 @@ void BM_Ompl(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   int found = 0, runs = 0;
   double nodes = 0;
+  std::vector<double> seconds;
   for (auto _ : state) {
     state.PauseTiming();
-    OmplProblem problem = ompl_problem(scene(1));
+    // Narrow doors (arg 0), or the apartment's tasks in turn (arg 1).
+    OmplProblem problem =
+        ompl_problem(state.range(0) == 0 ? scene(1) : apartment(kTasks[runs % std::size(kTasks)]));
     auto planner = std::make_shared<PlannerType>(problem.setup->getSpaceInformation());
     problem.setup->setPlanner(planner);
     state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
     found += problem.setup->solve(kOmplTimeLimit) == ob::PlannerStatus::EXACT_SOLUTION;
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     ob::PlannerData data(problem.setup->getSpaceInformation());
     planner->getPlannerData(data);
     nodes += data.numVertices();
     ++runs;
   }
+  std::sort(seconds.begin(), seconds.end());
   state.counters["found"] = static_cast<double>(found) / runs;
   state.counters["nodes"] = nodes / runs;
+  state.counters["median_ms"] = 1e3 * seconds[seconds.size() / 2];
 }
-BENCHMARK(BM_Ompl<og::PRM>)->Name("BM_OmplPRM")->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(BM_Ompl<og::LazyPRM>)->Name("BM_OmplLazyPRM")->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(BM_Ompl<og::RRTConnect>)->Name("BM_OmplRRTConnect")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Ompl<og::PRM>)->Name("BM_OmplPRM")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Ompl<og::LazyPRM>)
+    ->Name("BM_OmplLazyPRM")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+BENCHMARK(BM_Ompl<og::RRTConnect>)
+    ->Name("BM_OmplRRTConnect")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(12);
 
 }  // namespace

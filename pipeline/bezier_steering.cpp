@@ -229,19 +229,19 @@ struct Ends {
   Control control_points(double d0, double d1) const { return {p0, p0 + d0 * h0, p3 - d1 * h3, p3}; }
 };
 
-// The search's objective [m], or infinity when the curvature bound is broken.
-double cost(const Control& p, const BezierSettings& settings) {
+// The search's objective [m] when the curve keeps the curvature bound, else
+// infinity — except that a candidate whose objective is no better than
+// `to_beat` is returned unchecked, since the search drops it either way
+// and the exact test is the costly part.
+double cost(const Control& p, const BezierSettings& settings, double to_beat) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
   const Derivative d(p);
   // The ends first: most candidates of the search that fail, fail there
   // (a short control arm bends the curve sharply at its end).
   const double kappa2 = settings.kappa_max * settings.kappa_max;
   for (const double u : {0.0, 1.0}) {
     const double speed2 = d.velocity(u).squaredNorm(), numerator = (d.n2 * u + d.n1) * u + d.n0;
-    if (!(numerator * numerator < kappa2 * speed2 * speed2 * speed2))
-      return std::numeric_limits<double>::infinity();
-  }
-  if (!curvature_polynomial_positive(p, settings.kappa_max) || reverses(d)) {
-    return std::numeric_limits<double>::infinity();
+    if (!(numerator * numerator < kappa2 * speed2 * speed2 * speed2)) return kInfinity;
   }
   // Four pieces rank candidates as well as finer ones: the integrands are
   // smooth wherever the curvature bound holds.
@@ -253,7 +253,10 @@ double cost(const Control& p, const BezierSettings& settings) {
     total.length += piece.length;
     total.bending += piece.bending;
   }
-  return total.length + settings.bending_weight * total.bending / (settings.kappa_max * settings.kappa_max);
+  const double objective = total.length + settings.bending_weight * total.bending / kappa2;
+  if (objective >= to_beat) return objective;
+  if (!curvature_polynomial_positive(p, settings.kappa_max) || reverses(d)) return kInfinity;
+  return objective;
 }
 
 bool finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
@@ -357,7 +360,7 @@ std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, cons
   for (int i = 0; i < kGridSize; ++i) {
     for (int j = 0; j < kGridSize; ++j) {
       const double d0 = grid[i], d1 = grid[j];
-      const double c = cost(ends.control_points(d0, d1), settings);
+      const double c = cost(ends.control_points(d0, d1), settings, best_cost);
       if (c < best_cost) best_cost = c, best_d0 = d0, best_d1 = d1;
     }
   }
@@ -370,7 +373,7 @@ std::optional<BezierCurve> steer_bezier(const Pose2& from, const Pose2& to, cons
     bool improved = false;
     for (const auto& [f0, f1] :
          {std::pair{factor, 1.0}, {1 / factor, 1.0}, {1.0, factor}, {1.0, 1 / factor}}) {
-      const double c = cost(ends.control_points(best_d0 * f0, best_d1 * f1), settings);
+      const double c = cost(ends.control_points(best_d0 * f0, best_d1 * f1), settings, best_cost);
       if (c < best_cost) {
         best_cost = c, best_d0 *= f0, best_d1 *= f1;
         improved = true;

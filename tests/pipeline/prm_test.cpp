@@ -168,8 +168,11 @@ TEST(Prm, NarrowDoorsTrayPathIsFreeLinkedForwardAndExact) {
   EXPECT_TRUE(one_way);
 }
 
+// The figure: a path on at least 98 of 100 seeds within the time
+// budget, each one free and linked by the independent dense check (~20 s in
+// all here; bench_planner's seed sweep gives the learning times).
 TEST(Prm, NarrowDoorsSuccessRateOverSeeds) {
-  constexpr int kSeeds = 4;  // ~10 s each on a loaded machine; the report gives a longer run
+  constexpr int kSeeds = 100;
   int found = 0;
   double learning = 0;
   for (int seed = 100; seed < 100 + kSeeds; ++seed) {
@@ -185,7 +188,7 @@ TEST(Prm, NarrowDoorsSuccessRateOverSeeds) {
   }
   std::printf("narrow doors: %d of %d seeds found a path, mean learning %.2f s\n", found, kSeeds,
               learning / kSeeds);
-  EXPECT_GE(found, kSeeds - 1);
+  EXPECT_GE(found, 98);
 }
 
 TEST(Prm, SealedGoalRoomGivesNoPathWithReason) {
