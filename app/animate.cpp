@@ -245,14 +245,14 @@ core::Result<void> move_into_place(const fs::path& staged, const fs::path& dir) 
 }  // namespace
 
 core::Result<int> run_animate(const Argv& argv) {
-  auto args = parse_args(argv, {"-o", "--roadmap", "--search-path", "--time-budget", "--format"},
+  auto args = parse_args(argv, {"-o", "--roadmap", "--search-path", "--time-budget", "--seed", "--format"},
                          {"--quiet", "--json-progress", "--full-roadmap"});
   if (!args) return std::unexpected(args.error());
   const auto output = args->value("-o");
   if (args->positional.size() > 1 || !output) {
     return core::fail(core::ErrorCode::kUsage,
                       "usage: eugene animate [SCENE] -o DIR [--format glb,fbx,bvh] [--roadmap FILE] "
-                      "[--search-path DIRS] [--quiet] "
+                      "[--search-path DIRS] [--time-budget S] [--seed N] [--quiet] "
                       "[--json-progress] [--full-roadmap]");
   }
   auto formats = parse_formats(args->value("--format").value_or("glb,bvh"));

@@ -31,8 +31,8 @@ Commands:
         straight/arc/scurve/waypoint, see mocap/path_spec.h); prints foot skate,
         path error, contact height and continuity; --report writes them as JSON.
 
-  plan SCENE [--roadmap FILE] [--search-path DIRS] [--time-budget S] -o PLAN.json
-       [--png TOP.png]
+  plan SCENE [--roadmap FILE] [--search-path DIRS] [--time-budget S] [--seed N]
+       -o PLAN.json [--png TOP.png]
         The planning stage: a Visibility PRM roadmap of the reduced model
         (learnt, or loaded from --roadmap FILE when it matches the scene, and
         saved there), the path from start to goal and its trajectory at the
@@ -42,8 +42,8 @@ Commands:
         when there is no path (PLAN.json says why).
 
   animate [SCENE] -o DIR [--format glb,fbx,bvh] [--roadmap FILE]
-          [--search-path DIRS] [--time-budget S] [--quiet] [--json-progress]
-          [--full-roadmap]
+          [--search-path DIRS] [--time-budget S] [--seed N] [--quiet]
+          [--json-progress] [--full-roadmap]
         The whole pipeline: plan, trajectory, locomotion, arms on the
         object, residual-collision tuning, failure recovery (at most
         planning.max_tries plans). SCENE defaults to the built-in mariachi.
@@ -60,7 +60,8 @@ Commands:
         stderr: --quiet for none, --json-progress for one JSON object a line.
         --time-budget S replaces the scene's planning time budget [s]: a
         path is the same whatever the budget, as long as learning ends
-        before it (start and goal connected).
+        before it (start and goal connected). --seed N replaces the scene's
+        seed (every random draw derives from it).
 
   render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME [--scene SCENE]
          | --eye x,y,z --target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]

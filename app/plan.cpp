@@ -42,14 +42,15 @@ exporters::TopViewContent top_view_content(const SceneJob& job, const pipeline::
 }  // namespace
 
 core::Result<int> run_plan(const Argv& argv) {
-  auto args = parse_args(argv, {"-o", "--png", "--roadmap", "--search-path", "--time-budget"},
+  auto args = parse_args(argv, {"-o", "--png", "--roadmap", "--search-path", "--time-budget", "--seed"},
                          {"--quiet", "--json-progress", "--full-roadmap"});
   if (!args) return std::unexpected(args.error());
   const auto output = args->value("-o");
   if (args->positional.size() != 1 || !output) {
-    return core::fail(
-        core::ErrorCode::kUsage,
-        "usage: eugene plan SCENE [--roadmap FILE] [--search-path DIRS] -o PLAN.json [--png TOP.png]");
+    return core::fail(core::ErrorCode::kUsage,
+                      "usage: eugene plan SCENE [--roadmap FILE] [--search-path DIRS] [--time-budget S] "
+                      "[--seed N] -o PLAN.json "
+                      "[--png TOP.png]");
   }
   const Progress progress(*args);
   auto job = load_scene_job(args->positional[0], *args, progress);

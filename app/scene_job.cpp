@@ -1,5 +1,7 @@
 #include "app/scene_job.h"
 
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
@@ -59,6 +61,14 @@ core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& 
     if (!seconds) return std::unexpected(seconds.error());
     if (!(*seconds > 0)) return core::fail(core::ErrorCode::kUsage, "--time-budget must be positive");
     scene->planning.time_budget = *seconds;
+  }
+  if (auto seed = args.value("--seed")) {
+    std::uint64_t value = 0;
+    const auto [end, error] = std::from_chars(seed->data(), seed->data() + seed->size(), value);
+    if (error != std::errc{} || end != seed->data() + seed->size()) {
+      return core::fail(core::ErrorCode::kUsage, "--seed: '" + *seed + "' is not a non-negative integer");
+    }
+    scene->seed = value;
   }
   progress.stage("scene", scene->name + ", " + std::to_string(scene->environment.size()) + " bodies, " +
                               std::to_string(scene->actors.size()) + " actor(s)");

@@ -162,5 +162,26 @@ TEST(Plan, WritesThePathItsTrajectoryAndATopView) {
   EXPECT_EQ(slurp(dir / "top.png").substr(1, 3), "PNG");
 }
 
+// --seed replaces the scene's seed: the plan says which it used, another
+// seed gives another roadmap, and a seed that is not a number is a usage
+// error (64) before any work.
+TEST(Plan, SeedOptionReplacesTheScenesSeed) {
+  const fs::path dir = testing::temp_dir("plan_seed");
+  const auto plan_with = [&](const std::string& seed, const std::string& name) {
+    return eugene("plan mariachi --seed " + seed + " -o " + quoted(dir / name) + " --quiet", "plan");
+  };
+  ASSERT_EQ(plan_with("7", "seven.json").status, 0);
+  ASSERT_EQ(plan_with("8", "eight.json").status, 0);
+  const auto seven = nlohmann::json::parse(slurp(dir / "seven.json"));
+  const auto eight = nlohmann::json::parse(slurp(dir / "eight.json"));
+  EXPECT_EQ(seven["seed"].get<std::uint64_t>(), 7u);
+  EXPECT_EQ(eight["seed"].get<std::uint64_t>(), 8u);
+  EXPECT_NE(seven["path"], eight["path"]);
+  const auto bad = plan_with("7x", "bad.json");
+  EXPECT_EQ(bad.status, 64);
+  EXPECT_NE(bad.err.find("--seed: '7x' is not a non-negative integer"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.json"));
+}
+
 }  // namespace
 }  // namespace eugene
