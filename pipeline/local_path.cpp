@@ -11,6 +11,22 @@ double object_motion(const Configuration& a, const Configuration& b, double obje
          object_radius * a.object_rotation.angularDistance(b.object_rotation);
 }
 
+// The carriers' mean floor frame [world]: their mean position, the
+// direction of the sum of their headings.
+core::Transform carriers_frame(const Configuration& c, const std::vector<int>& carriers) {
+  core::Vec2 centre = core::Vec2::Zero(), heading = core::Vec2::Zero();
+  for (int a : carriers) {
+    centre += core::Vec2(c.actors[a].x, c.actors[a].y);
+    heading += core::Vec2(std::cos(c.actors[a].theta), std::sin(c.actors[a].theta));
+  }
+  centre /= static_cast<double>(carriers.size());
+  core::Transform t = core::Transform::Identity();
+  t.linear() =
+      Eigen::AngleAxisd(std::atan2(heading.y(), heading.x()), core::Vec3::UnitZ()).toRotationMatrix();
+  t.translation() = core::Vec3(centre.x(), centre.y(), 0.0);
+  return t;
+}
+
 }  // namespace
 
 std::string PathSettings::validate() const {
@@ -49,6 +65,14 @@ std::optional<LocalPath> LocalPath::steer(const Configuration& from, const Confi
     path.extent_ = std::max(path.extent_, curve->length());
     path.curves_.push_back(std::move(*curve));
   }
+  if (!path.carriers_.empty()) {
+    for (int end = 0; end < 2; ++end) {
+      const Configuration& c = end == 0 ? from : to;
+      const core::Transform frame = carriers_frame(c, path.carriers_);
+      path.object_in_carriers_[end] = frame.inverse() * c.object_position;
+      path.rotation_in_carriers_[end] = core::Quat(frame.linear()).conjugate() * c.object_rotation;
+    }
+  }
   const double object = object_motion(from, to, object_radius);
   path.extent_ = std::max(path.extent_, object);
   path.cost_ = actors + settings.object_weight * object;
@@ -70,26 +94,11 @@ Configuration LocalPath::at(double s) const {
     q.object_rotation = from_.object_rotation.slerp(s, to_.object_rotation).normalized();
     return q;
   }
-  // Object → carriers' floor frame at both ends, interpolated, carried along.
-  const auto carriers_frame = [&](const Configuration& c) {
-    core::Vec2 centre = core::Vec2::Zero(), heading = core::Vec2::Zero();
-    for (int a : carriers_) {
-      centre += core::Vec2(c.actors[a].x, c.actors[a].y);
-      heading += core::Vec2(std::cos(c.actors[a].theta), std::sin(c.actors[a].theta));
-    }
-    centre /= static_cast<double>(carriers_.size());
-    core::Transform t = core::Transform::Identity();
-    t.linear() =
-        Eigen::AngleAxisd(std::atan2(heading.y(), heading.x()), core::Vec3::UnitZ()).toRotationMatrix();
-    t.translation() = core::Vec3(centre.x(), centre.y(), 0.0);
-    return t;
-  };
-  const core::Transform a = carriers_frame(from_), b = carriers_frame(to_), here = carriers_frame(q);
-  const core::Vec3 pa = a.inverse() * from_.object_position, pb = b.inverse() * to_.object_position;
-  const core::Quat ra = core::Quat(a.linear()).conjugate() * from_.object_rotation;
-  const core::Quat rb = core::Quat(b.linear()).conjugate() * to_.object_rotation;
-  q.object_position = here * ((1 - s) * pa + s * pb);
-  q.object_rotation = (core::Quat(here.linear()) * ra.slerp(s, rb)).normalized();
+  // The object's pose in the carriers' floor frame, interpolated, carried along.
+  const core::Transform here = carriers_frame(q, carriers_);
+  q.object_position = here * ((1 - s) * object_in_carriers_[0] + s * object_in_carriers_[1]);
+  q.object_rotation =
+      (core::Quat(here.linear()) * rotation_in_carriers_[0].slerp(s, rotation_in_carriers_[1])).normalized();
   return q;
 }
 

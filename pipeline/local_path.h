@@ -13,6 +13,7 @@
 // leaving their reach on any turn longer than a step; relative to them the
 // object stays where their hands are.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,6 +63,9 @@ class LocalPath {
   Configuration from_, to_;
   std::vector<BezierCurve> curves_;
   std::vector<int> carriers_;
+  // With carriers: the object's pose in their floor frame at from and at to.
+  std::array<core::Vec3, 2> object_in_carriers_{};
+  std::array<core::Quat, 2> rotation_in_carriers_{core::Quat::Identity(), core::Quat::Identity()};
   double object_radius_ = 0.0;
   double cost_ = 0.0, extent_ = 0.0;
 };
