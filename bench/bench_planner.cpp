@@ -382,7 +382,7 @@ void BM_Ompl(benchmark::State& state) {
   state.counters["median_ms"] = 1e3 * seconds[seconds.size() / 2];
   state.counters["p99_ms"] = 1e3 * seconds[std::min(seconds.size() - 1, seconds.size() * 99 / 100)];
 }
-BENCHMARK(BM_Ompl<og::PRM>)->Name("BM_OmplPRM")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Ompl<og::PRM>)->Name("BM_OmplPRM")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(6);
 BENCHMARK(BM_Ompl<og::LazyPRM>)
     ->Name("BM_OmplLazyPRM")
     ->Arg(0)

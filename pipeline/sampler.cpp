@@ -79,11 +79,20 @@ std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSet
   const Vec3& hi = model.bounds_max();
   const auto relative_heading = [&](int a) { return start.actors[a].theta - start_yaw; };
   const auto spread = [&] { return rng.uniform(-settings.heading_spread, settings.heading_spread); };
+  // Several carriers walk side by side: their headings relative to the
+  // object share one offset and each departs from it by at most a quarter
+  // of the spread (independent offsets put porters at angles to each other
+  // that local paths rarely join).
+  const bool several = model.carriers().size() > 1;
+  const auto own_offset = [&] {
+    return rng.uniform(-settings.heading_spread / 4, settings.heading_spread / 4);
+  };
 
   for (int attempt = 0; attempt < settings.attempts; ++attempt) {
     Configuration q;
     q.actors.resize(scene.actors.size());
-    int anchored = -1;  // a carrier placed first, in a gap, when the bridge draw is taken
+    int anchored = -1;    // a carrier placed first, in a gap, when the bridge draw is taken
+    double shared = 0.0;  // [rad] the carriers' common heading offset, when several
     if (!model.carriers().empty() && rng.uniform() < settings.bridge_fraction) {
       anchored = model.carriers()[rng.below(model.carriers().size())];
       const auto base = bridge_pose(model, anchored, lo, hi, rng);
@@ -91,7 +100,9 @@ std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSet
       q.actors[anchored] = *base;
       // The object follows the anchored carrier: its yaw from the start's
       // relative heading, its position from a palm drawn inside the shell.
-      const Quat yaw = yaw_rotation(base->theta - relative_heading(anchored) + spread());
+      const double offset = spread();
+      shared = -offset;
+      const Quat yaw = yaw_rotation(base->theta - relative_heading(anchored) + offset);
       q.object_rotation =
           model.keep_horizontal()
               ? yaw
@@ -120,6 +131,7 @@ std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSet
           Vec3(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()), rng.uniform(z_lo, z_hi));
     }
     const double yaw = yaw_of(q.object_rotation);
+    if (several && anchored < 0) shared = spread();
 
     bool placed = true;
     for (int a = 0; a < static_cast<int>(scene.actors.size()) && placed; ++a) {
@@ -136,7 +148,8 @@ std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSet
       // The heading it had relative to the object at the start faces its
       // grasp points; the palm is then placed inside its shell and the base
       // follows from it.
-      const double theta = core::wrap_angle(yaw + relative_heading(a) + spread());
+      const double theta =
+          core::wrap_angle(yaw + relative_heading(a) + (several ? shared + own_offset() : spread()));
       const Vec3 palm_world = q.object_position + q.object_rotation * grasp->frame.translation();
       const auto palm = draw_palm(model.reach()[a].hand(grasp->hand), palm_world.z(), rng);
       if (!palm) {

@@ -18,7 +18,8 @@ namespace eugene::pipeline {
 
 struct SamplerSettings {
   // [rad] a carrier's heading is drawn within ± this of the heading it has
-  // relative to the object at the start (facing its grasp points).
+  // relative to the object at the start (facing its grasp points); several
+  // carriers share one such offset, each departing from it by ± a quarter.
   double heading_spread = 0.6;
   int attempts = 100;  // constructions tried per draw before giving up
   // Fraction of draws that first put a carrier in a narrow gap of the
