@@ -7,26 +7,6 @@
 namespace eugene::pipeline {
 namespace {
 
-// Nodes reachable from `node` (forward) or reaching it (backward), itself included.
-int reachable_count(const Roadmap& roadmap, int node, const Forbidden& forbidden, bool forward) {
-  std::vector<char> seen(roadmap.nodes().size(), 0);
-  std::vector<int> stack{node};
-  seen[node] = 1;
-  int count = 0;
-  while (!stack.empty()) {
-    const int n = stack.back();
-    stack.pop_back();
-    ++count;
-    for (int e : forward ? roadmap.out_edges(n) : roadmap.in_edges(n)) {
-      const Edge& edge = roadmap.edges()[e];
-      if (forbidden.contains({edge.from, edge.to})) continue;
-      const int next = forward ? edge.to : edge.from;
-      if (!seen[next]) seen[next] = 1, stack.push_back(next);
-    }
-  }
-  return count;
-}
-
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
@@ -133,8 +113,8 @@ void Planner::Impl::search(PlanOutcome& outcome, const Forbidden& forbidden) {
   if (!nodes) {
     outcome.found = false;
     // Where the search got stuck tells a user which end to look at.
-    const int from_start = reachable_count(roadmap, start_node, forbidden, true);
-    const int to_goal = reachable_count(roadmap, goal_node, forbidden, false);
+    const auto from_start = roadmap.reachable(start_node, forbidden, true).size();
+    const auto to_goal = roadmap.reachable(goal_node, forbidden, false).size();
     outcome.reason = "no path: the goal is not reachable from the start on the roadmap (" +
                      std::to_string(outcome.roadmap.nodes) + " nodes, " +
                      std::to_string(outcome.roadmap.edges) + " edges" +

@@ -56,6 +56,26 @@ bool Roadmap::reaches(int from, int to, const std::set<std::pair<int, int>>& for
   return false;
 }
 
+std::vector<int> Roadmap::reachable(int node, const Forbidden& forbidden, bool forward) const {
+  std::vector<char> seen(nodes_.size(), 0);
+  std::vector<int> todo{node};
+  seen[node] = 1;
+  while (!todo.empty()) {
+    const int n = todo.back();
+    todo.pop_back();
+    for (int e : forward ? out_[n] : in_[n]) {
+      const Edge& edge = edges_[e];
+      if (forbidden.contains({edge.from, edge.to})) continue;
+      const int next = forward ? edge.to : edge.from;
+      if (!seen[next]) seen[next] = 1, todo.push_back(next);
+    }
+  }
+  std::vector<int> nodes;
+  for (int i = 0; i < static_cast<int>(seen.size()); ++i)
+    if (seen[i]) nodes.push_back(i);
+  return nodes;
+}
+
 bool Roadmap::has_edge(int from, int to) const {
   return std::any_of(out_[from].begin(), out_[from].end(), [&](int e) { return edges_[e].to == to; });
 }

@@ -63,6 +63,9 @@ class Roadmap {
   // Whether `to` can be reached from `from` along directed edges, not using
   // the forbidden ones.
   bool reaches(int from, int to, const std::set<std::pair<int, int>>& forbidden = {}) const;
+  // Nodes reachable from `node` along directed edges (forward) or reaching
+  // it (backward), itself included, in index order; forbidden edges unused.
+  std::vector<int> reachable(int node, const Forbidden& forbidden, bool forward) const;
   // [m] cheapest roadmap cost from `from` to `to`, or nullopt when above `limit`.
   std::optional<double> distance(int from, int to, double limit) const;
 

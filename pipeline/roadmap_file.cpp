@@ -137,6 +137,7 @@ std::uint64_t roadmap_key(const ReducedModel& model, const LearnSettings& settin
   w.u32(static_cast<std::uint32_t>(settings.query_links_per_component));
   w.f64(settings.cycle_ratio);
   w.u32(static_cast<std::uint32_t>(settings.other_neighbours));
+  w.f64(settings.between_fraction);
   w.f64(settings.sampler.bridge_fraction);
   w.f64(settings.path.max_end_angle);
   w.f64(settings.sampler.heading_spread), w.u32(static_cast<std::uint32_t>(settings.sampler.attempts));

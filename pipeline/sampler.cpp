@@ -69,6 +69,42 @@ std::optional<Pose2> bridge_pose(ReducedModel& model, int actor, const Vec3& lo,
 
 }  // namespace
 
+Configuration sample_between(const ReducedModel& model, const Configuration& a, const Configuration& b,
+                             core::Rng& rng) {
+  constexpr double kPositionSpread = 0.25;  // [m]
+  constexpr double kHeadingSpread = 0.3;    // [rad]
+  std::vector<int> group = model.carriers();
+  if (group.empty()) group = {0};
+  const auto centre = [&](const Configuration& c) {
+    core::Vec2 sum = core::Vec2::Zero();
+    for (int i : group) sum += core::Vec2(c.actors[i].x, c.actors[i].y);
+    return core::Vec2(sum / static_cast<double>(group.size()));
+  };
+  const core::Vec2 from = centre(a), to = centre(b);
+  const core::Vec2 chord = to - from;
+  const core::Vec2 target = 0.5 * (from + to) + core::Vec2(rng.uniform(-kPositionSpread, kPositionSpread),
+                                                           rng.uniform(-kPositionSpread, kPositionSpread));
+  // The group's mean heading at a turned onto the line a → b.
+  double heading = 0.0;
+  {
+    core::Vec2 sum = core::Vec2::Zero();
+    for (int i : group) sum += core::Vec2(std::cos(a.actors[i].theta), std::sin(a.actors[i].theta));
+    heading = std::atan2(sum.y(), sum.x());
+  }
+  const double along = chord.squaredNorm() > 0 ? std::atan2(chord.y(), chord.x()) : heading;
+  const double turn = core::wrap_angle(along - heading + rng.uniform(-kHeadingSpread, kHeadingSpread));
+  const Eigen::Rotation2Dd rotation(turn);
+  Configuration q = a;
+  for (Pose2& actor : q.actors) {
+    const core::Vec2 p = target + rotation * (core::Vec2(actor.x, actor.y) - from);
+    actor = Pose2{p.x(), p.y(), core::wrap_angle(actor.theta + turn)};
+  }
+  const core::Vec2 o = target + rotation * (a.object_position.head<2>() - from);
+  q.object_position = Vec3(o.x(), o.y(), a.object_position.z());
+  q.object_rotation = (yaw_rotation(turn) * a.object_rotation).normalized();
+  return q;
+}
+
 std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSettings& settings,
                                            core::Rng& rng) {
   const scenes::Scene& scene = model.scene();

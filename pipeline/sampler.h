@@ -29,6 +29,16 @@ struct SamplerSettings {
   std::string validate() const;
 };
 
+// A configuration between two of a roadmap's, for joining what a start
+// reaches to what reaches a goal: `a` moved rigidly (actors and object
+// together, so the link holds as at `a`) to near the midpoint of the
+// carriers' mean floor positions at `a` and `b` (± 0.25 m), facing along
+// the line from one to the other (± 0.3 rad). The headings a passage needs
+// (an S-bend between offset doors) are ones a uniform draw almost never
+// hits. Not yet checked for collision.
+Configuration sample_between(const ReducedModel& model, const Configuration& a, const Configuration& b,
+                             core::Rng& rng);
+
 // A configuration satisfying the link constraint, not yet checked for
 // collision; nullopt when `attempts` constructions all failed (e.g. the
 // carriers' height bands do not overlap).

@@ -12,6 +12,7 @@ std::string LearnSettings::validate() const {
     return "links per component must be at least 1";
   if (!(cycle_ratio > 1)) return "cycle_ratio must exceed 1";
   if (other_neighbours < 0) return "other_neighbours must not be negative";
+  if (!(between_fraction >= 0 && between_fraction <= 1)) return "between_fraction must be in [0, 1]";
   if (auto reason = sampler.validate(); !reason.empty()) return reason;
   return path.validate();
 }
@@ -100,6 +101,26 @@ LearnReport VisibilityPrm::learn(core::Rng& rng, std::optional<Clock::time_point
     report.stop = LearnStop::kConnected;
     return report;
   }
+  // What the start reaches and what reaches the goal, refreshed when the
+  // roadmap has grown, for the samples drawn between them.
+  std::vector<int> from_start, to_goal;
+  std::size_t sets_at_size = 0;
+  const auto draw_between = [&]() -> std::optional<Configuration> {
+    if (!until_reached || !(rng.uniform() < settings_.between_fraction)) return std::nullopt;
+    if (sets_at_size != roadmap_.nodes().size()) {
+      from_start = roadmap_.reachable(until_reached->first, forbidden, true);
+      to_goal = roadmap_.reachable(until_reached->second, forbidden, false);
+      sets_at_size = roadmap_.nodes().size();
+    }
+    const Configuration& a = roadmap_.nodes()[from_start[rng.below(from_start.size())]].q;
+    // A partner within reach of one or two local paths.
+    std::vector<int> near;
+    for (int n : to_goal) {
+      if (largest_chord(a, roadmap_.nodes()[n].q) <= 2 * settings_.path.max_edge_length) near.push_back(n);
+    }
+    if (near.empty()) return std::nullopt;
+    return sample_between(model_, a, roadmap_.nodes()[near[rng.below(near.size())]].q, rng);
+  };
   int useless = 0;
   while (true) {
     if (useless >= settings_.stop_after) {
@@ -114,7 +135,8 @@ LearnReport VisibilityPrm::learn(core::Rng& rng, std::optional<Clock::time_point
       report.stop = LearnStop::kDeadline;
       break;
     }
-    const auto q = sample_linked(model_, settings_.sampler, rng);
+    auto q = draw_between();
+    if (!q) q = sample_linked(model_, settings_.sampler, rng);
     if (!q) {
       ++report.construction_failures;
       ++useless;

@@ -32,6 +32,10 @@ struct LearnSettings {
   // Non-guard nodes (connectors, cycle nodes) also tried as links, nearest
   // first: one-way routes need them as way points.
   int other_neighbours = 8;
+  // While learning for one query (until_reached), the fraction of samples
+  // drawn between a node the start reaches and a nearby one that reaches
+  // the goal (sample_between) instead of over the whole space.
+  double between_fraction = 0.3;
   SamplerSettings sampler;
   PathSettings path;
   std::string validate() const;

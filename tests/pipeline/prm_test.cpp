@@ -6,6 +6,7 @@
 
 #include "pipeline/planner.h"
 #include "pipeline/roadmap_file.h"
+#include "pipeline/sampler.h"
 #include "scenes/collision_world.h"
 #include "tests/pipeline/planning_scenes.h"
 #include "tests/support/test_paths.h"
@@ -208,6 +209,50 @@ TEST(Prm, TwoPortersKeepThePlateInBothReaches) {
   ASSERT_TRUE(outcome) << outcome.error().what();
   print("two porters", *outcome);
   expect_valid_path(scene, *outcome, planner.model().start(), planner.model().goal());
+}
+
+// Samples drawn between two configurations move the first rigidly: every
+// actor and the object keep their places relative to each other (so the
+// link holds as it did), the group lands within 0.25 m (each axis) of the
+// midpoint and turns onto the line between the two within 0.3 rad.
+TEST(Prm, SamplesBetweenTwoConfigurationsMoveTheFirstRigidlyToTheMidpoint) {
+  const auto scene = testing::load_test_scene(testing::two_porters_yaml(11), "prm_between");
+  ReducedModel model = std::move(*ReducedModel::make(scene, default_reach(scene)));
+  core::Rng rng(5);
+  int checked = 0;
+  for (int i = 0; i < 200; ++i) {
+    const auto a = sample_linked(model, SamplerSettings{}, rng);
+    const auto b = sample_linked(model, SamplerSettings{}, rng);
+    if (!a || !b) continue;
+    const Configuration q = sample_between(model, *a, *b, rng);
+    ++checked;
+    EXPECT_FALSE(model.link_break(q)) << "sample " << i;
+    const auto centre = [](const Configuration& c) -> core::Vec2 {
+      return 0.5 * core::Vec2(c.actors[0].x + c.actors[1].x, c.actors[0].y + c.actors[1].y);
+    };
+    const core::Vec2 mid = 0.5 * (centre(*a) + centre(*b));
+    const core::Vec2 off = centre(q) - mid;
+    EXPECT_LE(std::abs(off.x()), 0.25 + 1e-9);
+    EXPECT_LE(std::abs(off.y()), 0.25 + 1e-9);
+    const double turn = core::wrap_angle(q.actors[0].theta - a->actors[0].theta);
+    EXPECT_NEAR(core::wrap_angle(q.actors[1].theta - a->actors[1].theta), turn, 1e-9);
+    // Distances within the group are kept.
+    const auto gap = [](const Configuration& c) {
+      return std::hypot(c.actors[0].x - c.actors[1].x, c.actors[0].y - c.actors[1].y);
+    };
+    EXPECT_NEAR(gap(q), gap(*a), 1e-9);
+    EXPECT_NEAR((q.object_position - Vec3(q.actors[0].x, q.actors[0].y, 0)).norm(),
+                (a->object_position - Vec3(a->actors[0].x, a->actors[0].y, 0)).norm(), 1e-9);
+    EXPECT_NEAR(q.object_position.z(), a->object_position.z(), 1e-12);
+    // The mean heading turns onto the line a → b, within the spread.
+    const core::Vec2 chord = centre(*b) - centre(*a);
+    const core::Vec2 heading(std::cos(q.actors[0].theta) + std::cos(q.actors[1].theta),
+                             std::sin(q.actors[0].theta) + std::sin(q.actors[1].theta));
+    EXPECT_LE(
+        std::abs(core::wrap_angle(std::atan2(heading.y(), heading.x()) - std::atan2(chord.y(), chord.x()))),
+        0.3 + 1e-9);
+  }
+  EXPECT_GT(checked, 150);
 }
 
 TEST(Prm, SameSeedGivesTheIdenticalRoadmapAndPath) {
