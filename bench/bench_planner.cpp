@@ -45,11 +45,14 @@ scenes::Scene scene(std::uint64_t seed) {
   return *scenes::parse_scene(testing::narrow_doors_yaml(seed), dir / "scene.yaml");
 }
 
-void BM_EugeneVisibilityPrm(benchmark::State& state) {
+// Learning on seeds 1, 2, ...: to the Visibility PRM stop rule (a reusable
+// roadmap, arg 0) or until start and goal are connected (arg 1).
+template <class MakeScene>
+void learning(benchmark::State& state, MakeScene make_scene) {
   int found = 0, runs = 0;
-  double nodes = 0, edges = 0;
+  double nodes = 0, edges = 0, samples = 0;
   for (auto _ : state) {
-    const scenes::Scene s = scene(static_cast<std::uint64_t>(runs + 1));
+    const scenes::Scene s = make_scene(static_cast<std::uint64_t>(runs + 1));
     pipeline::PlannerSettings settings;
     settings.learn_until_connected = state.range(0) != 0;
     auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
@@ -57,12 +60,16 @@ void BM_EugeneVisibilityPrm(benchmark::State& state) {
     found += outcome->found;
     nodes += outcome->roadmap.nodes;
     edges += outcome->roadmap.edges;
+    samples += outcome->learning.samples;
     ++runs;
   }
   state.counters["found"] = static_cast<double>(found) / runs;
   state.counters["nodes"] = nodes / runs;
   state.counters["edges"] = edges / runs;
+  state.counters["samples"] = samples / runs;
 }
+
+void BM_EugeneVisibilityPrm(benchmark::State& state) { learning(state, scene); }
 BENCHMARK(BM_EugeneVisibilityPrm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // A furnished flat of 10 × 7 m: a living room (west), a kitchen (north-east)
@@ -196,27 +203,14 @@ scenes::Scene apartment(const Task& task, int stop_after = 60) {
   return *s;
 }
 
-// Learning the apartment's roadmap: to the Visibility PRM stop rule (a
-// reusable roadmap, arg 0) or until the first task is connected (arg 1).
+// Learning the apartment's roadmap for its first task, as learning() says.
 void BM_EugeneApartmentLearning(benchmark::State& state) {
   furniture_of_25k_triangles();  // built before timing
-  int found = 0, runs = 0;
-  double nodes = 0, samples = 0;
-  for (auto _ : state) {
+  learning(state, [](std::uint64_t seed) {
     scenes::Scene s = apartment(kTasks[0]);
-    s.seed = static_cast<std::uint64_t>(runs + 1);
-    pipeline::PlannerSettings settings;
-    settings.learn_until_connected = state.range(0) != 0;
-    auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
-    auto outcome = planner->plan();
-    found += outcome->found;
-    nodes += outcome->roadmap.nodes;
-    samples += outcome->learning.samples;
-    ++runs;
-  }
-  state.counters["found"] = static_cast<double>(found) / runs;
-  state.counters["nodes"] = nodes / runs;
-  state.counters["samples"] = samples / runs;
+    s.seed = seed;
+    return s;
+  });
   state.SetLabel(std::to_string(triangle_count(furniture_of_25k_triangles())) + " mesh triangles");
 }
 BENCHMARK(BM_EugeneApartmentLearning)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
