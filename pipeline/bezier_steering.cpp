@@ -181,9 +181,9 @@ Bernstein<M + N - 1> bernstein_product(Times times) {
 
 // Whether a polynomial is positive on all of [0, 1]: all coefficients
 // positive proves it; an end coefficient (the value there) not positive
-// disproves it; otherwise the halves are examined (de Casteljau). Undecided
-// at `depth` 0, where the polynomial is within rounding of zero, counts as
-// not positive.
+// disproves it; otherwise the halves are examined (de Casteljau). Still
+// undecided at `depth` 0 (within rounding of zero, or a dip narrower than
+// the interval) counts as not positive.
 template <std::size_t N>
 bool positive_on_unit_interval(const Bernstein<N>& c, int depth) {
   if (std::all_of(c.begin(), c.end(), [](double v) { return v > 0; })) return true;
@@ -200,7 +200,9 @@ bool positive_on_unit_interval(const Bernstein<N>& c, int depth) {
 // Whether |κ| < κ_max along the whole curve, exactly (up to rounding)
 // rather than by sampling: with B' × B'' = N(u) and |B'|² = S(u),
 // |κ| = |N| / S^(3/2) < κ_max wherever κ_max² S³ − N² > 0, a degree-12
-// polynomial. A cusp (S = 0) makes it non-positive, so forward-only holds too.
+// polynomial. A cusp (S = 0) makes it non-positive in exact arithmetic; at a
+// straight cusp (N ≡ 0) its zero is of sixth order and rounding can pass it,
+// which is why reverses() is checked as well.
 bool curvature_polynomial_positive(const Control& p, double kappa_max) {
   const std::array<Vec2, 3> velocity = {3 * (p[1] - p[0]), 3 * (p[2] - p[1]), 3 * (p[3] - p[2])};
   const std::array<Vec2, 2> acceleration = {2 * (velocity[1] - velocity[0]), 2 * (velocity[2] - velocity[1])};
@@ -243,8 +245,8 @@ double cost(const Control& p, const BezierSettings& settings, double to_beat) {
     const double speed2 = d.velocity(u).squaredNorm(), numerator = (d.n2 * u + d.n1) * u + d.n0;
     if (!(numerator * numerator < kappa2 * speed2 * speed2 * speed2)) return kInfinity;
   }
-  // Four pieces rank candidates as well as finer ones: the integrands are
-  // smooth wherever the curvature bound holds.
+  // Four Gauss pieces rather than eight halve the cost of an objective that
+  // is computed for every candidate; the curves picked differ slightly.
   constexpr int kCostPieces = 4;
   Integrals total;
   for (int i = 0; i < kCostPieces; ++i) {

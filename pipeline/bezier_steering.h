@@ -62,8 +62,10 @@ class BezierCurve {
   // refined by golden-section search around the peaks.
   double max_abs_curvature() const;
   // Whether |curvature| < kappa_max [1/m] everywhere and the tangent never
-  // reverses, decided exactly (up to rounding) on a polynomial instead of by
-  // sampling: the test the steering search applies to its candidates.
+  // reverses, decided on a polynomial (exact up to rounding) instead of by
+  // sampling the curvature: the test the steering search applies to its
+  // candidates. A straight cusp is found by a tangent scan at 16 samples,
+  // which misses a curve that turns back twice within 1/16 of its parameter.
   bool within_curvature_bound(double kappa_max) const;
 
  private:

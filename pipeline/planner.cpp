@@ -1,6 +1,7 @@
 #include "pipeline/planner.h"
 
 #include <chrono>
+#include <limits>
 
 #include "pipeline/roadmap_file.h"
 
@@ -189,6 +190,7 @@ core::Result<PlanOutcome> Planner::plan() {
     }
   }
 
+  const auto t_load = Clock::now();
   bool loaded = false;
   if (!m.settings.roadmap_file.empty()) {
     LoadedRoadmap file = load_roadmap(m.settings.roadmap_file, m.key, m.model.actor_count());
@@ -198,7 +200,7 @@ core::Result<PlanOutcome> Planner::plan() {
   } else {
     outcome.roadmap_note = "learnt";
   }
-  outcome.timings.load = seconds_since(t0);
+  outcome.timings.load = seconds_since(t_load);
   const auto t_learning = Clock::now();
 
   VisibilityPrm prm(m.model, m.roadmap, m.learn);
@@ -212,9 +214,12 @@ core::Result<PlanOutcome> Planner::plan() {
     // Visibility stops at coverage of the undirected kind; while start and
     // goal share a component without a forward-only route between them,
     // learning resumes (cycle nodes add such routes): for a reusable roadmap
-    // `learning_rounds` times, for a single query until the time budget.
+    // `learning_rounds` times, for a single query while passes add nodes,
+    // within the time budget.
     for (int round = 0; m.settings.learn_until_connected || round < m.settings.learning_rounds; ++round) {
-      core::Rng rng = core::Rng::stream(scene.seed, "plan", static_cast<int>(nodes_before + 7919 * round));
+      const auto stream = static_cast<int>((nodes_before + 7919LL * round) % std::numeric_limits<int>::max());
+      core::Rng rng = core::Rng::stream(scene.seed, "plan", stream);
+      const std::size_t nodes_at_round = m.roadmap.nodes().size();
       const LearnReport report = prm.learn(rng, deadline, until);
       outcome.learning.samples += report.samples;
       outcome.learning.in_collision += report.in_collision;
@@ -222,6 +227,8 @@ core::Result<PlanOutcome> Planner::plan() {
       outcome.learning.stop = report.stop;
       if (report.stop != LearnStop::kUseless || reachable()) break;
       if (m.roadmap.weak_component(m.start_node) != m.roadmap.weak_component(m.goal_node)) break;
+      // A pass that adds nothing ends it too, however long the budget.
+      if (m.roadmap.nodes().size() == nodes_at_round) break;
     }
   }
   outcome.timings.learning = seconds_since(t_learning);

@@ -37,7 +37,8 @@ struct PlannerSettings {
   int shortcut_rounds = 80;  // random waypoint pairs tried
   // Learning passes (each until stop_after useless samples) while the start
   // and goal share a component but no forward-only route joins them; with
-  // learn_until_connected, passes go on until the time budget instead.
+  // learn_until_connected, passes go on while they add nodes (within the
+  // time budget and max_nodes) instead.
   int learning_rounds = 4;
   // Stop learning as soon as the goal is reachable from the start (a single
   // query) instead of at the Visibility PRM criterion (a reusable roadmap).

@@ -26,7 +26,7 @@
 
 namespace eugene::pipeline {
 
-inline constexpr std::uint32_t kRoadmapFormatVersion = 1;
+inline constexpr std::uint32_t kRoadmapFormatVersion = 2;
 
 // Hash of the scene's static geometry (environment bodies: names, shapes,
 // meshes, poses), the actors' cylinders, the object's parts and constraint,

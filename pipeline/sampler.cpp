@@ -84,18 +84,21 @@ Configuration sample_between(const ReducedModel& model, const Configuration& a, 
   const core::Vec2 chord = to - from;
   const core::Vec2 target = 0.5 * (from + to) + core::Vec2(rng.uniform(-kPositionSpread, kPositionSpread),
                                                            rng.uniform(-kPositionSpread, kPositionSpread));
-  // The group's mean heading at a turned onto the line a → b.
-  double heading = 0.0;
+  // The group's mean heading at a turned onto the line a → b (the object's
+  // yaw when the group faces opposite ways and has no mean heading).
+  double heading = yaw_of(a.object_rotation);
   {
     core::Vec2 sum = core::Vec2::Zero();
     for (int i : group) sum += core::Vec2(std::cos(a.actors[i].theta), std::sin(a.actors[i].theta));
-    heading = std::atan2(sum.y(), sum.x());
+    if (sum.squaredNorm() > 1e-12) heading = std::atan2(sum.y(), sum.x());
   }
   const double along = chord.squaredNorm() > 0 ? std::atan2(chord.y(), chord.x()) : heading;
   const double turn = core::wrap_angle(along - heading + rng.uniform(-kHeadingSpread, kHeadingSpread));
   const Eigen::Rotation2Dd rotation(turn);
+  // Only the group and the object move; other actors stay where a has them.
   Configuration q = a;
-  for (Pose2& actor : q.actors) {
+  for (int i : group) {
+    Pose2& actor = q.actors[i];
     const core::Vec2 p = target + rotation * (core::Vec2(actor.x, actor.y) - from);
     actor = Pose2{p.x(), p.y(), core::wrap_angle(actor.theta + turn)};
   }
@@ -139,10 +142,12 @@ std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSet
       const double offset = spread();
       shared = -offset;
       const Quat yaw = yaw_rotation(base->theta - relative_heading(anchored) + offset);
-      q.object_rotation =
-          model.keep_horizontal()
-              ? yaw
-              : (yaw * (yaw_rotation(-yaw_of(yaw)) * draw_rotation(model, start_tilt, rng))).normalized();
+      // A tilted object keeps the drawn tilt, about the yaw tied to the carrier.
+      const auto tilted = [&] {
+        const Quat drawn = draw_rotation(model, start_tilt, rng);
+        return (yaw * (yaw_rotation(-yaw_of(drawn)) * drawn)).normalized();
+      };
+      q.object_rotation = model.keep_horizontal() ? yaw : tilted();
       const auto grasp = std::find_if(scene.object.grasps.begin(), scene.object.grasps.end(),
                                       [&](const scenes::Grasp& g) { return g.actor == anchored; });
       const HandShell& shell = model.reach()[anchored].hand(grasp->hand);

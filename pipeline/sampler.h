@@ -19,7 +19,8 @@ namespace eugene::pipeline {
 struct SamplerSettings {
   // [rad] a carrier's heading is drawn within ± this of the heading it has
   // relative to the object at the start (facing its grasp points); several
-  // carriers share one such offset, each departing from it by ± a quarter.
+  // carriers share one such offset, each departing from it by ± a quarter
+  // more (so within ± 1.25 times this in all).
   double heading_spread = 0.6;
   int attempts = 100;  // constructions tried per draw before giving up
   // Fraction of draws that first put a carrier in a narrow gap of the
@@ -30,8 +31,8 @@ struct SamplerSettings {
 };
 
 // A configuration between two of a roadmap's, for joining what a start
-// reaches to what reaches a goal: `a` moved rigidly (actors and object
-// together, so the link holds as at `a`) to near the midpoint of the
+// reaches to what reaches a goal: `a` moved rigidly (the carriers and the
+// object together, so the link holds as at `a`; other actors stay) to near the midpoint of the
 // carriers' mean floor positions at `a` and `b` (± 0.25 m), facing along
 // the line from one to the other (± 0.3 rad). The headings a passage needs
 // (an S-bend between offset doors) are ones a uniform draw almost never

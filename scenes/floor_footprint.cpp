@@ -150,12 +150,14 @@ void FloorFootprint::index() {
 
 std::optional<std::size_t> FloorFootprint::disc_hits(const Vec2& centre, double radius) const {
   if (cells_.empty()) return std::nullopt;
-  const auto column = [&](double x) {
-    return std::clamp(static_cast<int>(std::floor((x - origin_.x()) / cell_)), 0, columns_ - 1);
+  // Clamped before the cast, so that far-away (or non-finite) coordinates
+  // stay defined.
+  const auto index = [&](double at, double origin, int count) {
+    const double cell = std::floor((at - origin) / cell_);
+    return static_cast<int>(std::clamp(std::isnan(cell) ? 0.0 : cell, 0.0, static_cast<double>(count - 1)));
   };
-  const auto row = [&](double y) {
-    return std::clamp(static_cast<int>(std::floor((y - origin_.y()) / cell_)), 0, rows_ - 1);
-  };
+  const auto column = [&](double x) { return index(x, origin_.x(), columns_); };
+  const auto row = [&](double y) { return index(y, origin_.y(), rows_); };
   const double r2 = radius * radius;
   for (int j = row(centre.y() - radius); j <= row(centre.y() + radius); ++j) {
     for (int c = column(centre.x() - radius); c <= column(centre.x() + radius); ++c) {

@@ -9,7 +9,9 @@
 // 2-D geometry on the few polygons near it instead of GJK on every triangle
 // whose bounding volume it overlaps. Other shapes (cylinders, spheres,
 // capsules) are not sliced: their bodies are listed for the caller to check
-// by other means (CollisionWorld).
+// by other means (CollisionWorld). The slab is closed: geometry exactly at
+// its bottom or top height (a floor surface at z = 0) counts as met, where
+// FCL's tolerance would decide.
 //
 // Read-only once built; queries may run concurrently.
 
