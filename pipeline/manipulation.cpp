@@ -50,20 +50,26 @@ GraspResult solve_target(const retarget::SkeletonArm& arm, const mocap::Skeleton
   if (!reached(solution.status)) {
     // Out of reach: the palm goes as far as it can along the line from the
     // shoulder, so the miss is small, visible and measured (never a T-pose).
-    const bool too_far = solution.status == retarget::ArmIkStatus::kTooFar;
-    double ok = too_far ? 0.0 : 4.0, bad = 1.0;
+    // The reachable points of that line are one interval of t (target at
+    // t = 1); bisection finds its end nearest the target, on the predicate
+    // "not too close" (or "not too far"), which is monotone in t wherever
+    // the interval lies.
+    const retarget::ArmIkStatus side = solution.status;
+    // Too close: the far end of the search lies beyond the arm's full length.
+    const double length = arm.chain.upper_arm.norm() + arm.chain.forearm.norm() + arm.chain.hand.norm();
+    const double distance = (target.translation() - arm.chain.shoulder).norm();
+    double inside = side == retarget::ArmIkStatus::kTooFar ? 0.0 : std::max(4.0, 2 * length / distance);
+    double outside = 1.0;
     core::Transform moved = target;
-    for (int i = 0; i < 40; ++i) {
-      const double t = 0.5 * (ok + bad);
+    const auto at = [&](double t) {
       moved.translation() = arm.chain.shoulder + t * (target.translation() - arm.chain.shoulder);
-      const retarget::ArmIkSolution trial = solve(arm.chain, moved, preferred_swivel, exact);
-      if (reached(trial.status)) {
-        ok = t;
-        solution = trial;
-      } else {
-        bad = t;
-      }
+      return solve(arm.chain, moved, preferred_swivel, exact);
+    };
+    for (int i = 0; i < 40; ++i) {
+      const double t = 0.5 * (inside + outside);
+      (at(t).status == side ? outside : inside) = t;
     }
+    if (const retarget::ArmIkSolution end = at(inside); reached(end.status)) solution = end;
   }
   result.swivel = solution.swivel;
   retarget::write_arm_pose(arm, solution, pose);

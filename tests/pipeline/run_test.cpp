@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "mocap/bvh.h"
 #include "mocap/quality.h"
 #include "pipeline/manipulation.h"
+#include "retarget/arm_skeleton.h"
 #include "scenes/scene_loader.h"
 #include "tests/support/test_paths.h"
 
@@ -115,6 +117,35 @@ INSTANTIATE_TEST_SUITE_P(Thesis, BuiltinScene,
                                            Case{"columns", "spine-head bend"},
                                            Case{"factory", "random + warp"}),
                          [](const auto& param_info) { return std::string(param_info.param.scene); });
+
+// A palm target too close to the shoulder is met as near as the arm goes
+// along the line from the shoulder: for every such target on one ray the
+// palm lands on the same point (the elbow at its flexion limit), beyond the
+// target — never a pose left over from a failed search.
+TEST(Manipulation, TargetsTooCloseToTheShoulderAllLandOnTheNearestReachablePoint) {
+  const Loaded loaded = load_builtin("mariachi");
+  const CastMember& member = loaded.cast.actors[0];
+  const mocap::Skeleton& skeleton = member.library->skeleton();
+  const retarget::SkeletonArm& arm = member.arm(scenes::Hand::kRight);
+  const mocap::Pose rest = mocap::rest_pose(skeleton);
+  const core::Transform chain = retarget::chain_frame(arm, skeleton, rest);
+  const core::Vec3 direction = core::Vec3(1.0, -0.3, -0.6).normalized();  // [chain frame] ahead, out, down
+  std::optional<core::Vec3> landed;
+  int too_close = 0;
+  for (double d = 0.02; d < 0.6; d += 0.005) {
+    core::Transform palm = chain;
+    palm.translation() = chain * (arm.chain.shoulder + d * direction);
+    mocap::Pose pose = rest;
+    const GraspResult result = solve_grasp(arm, skeleton, palm, 0.0, pose);
+    if (result.status != retarget::ArmIkStatus::kTooClose) continue;
+    ++too_close;
+    const core::Vec3 reached = retarget::hand_frame(arm, skeleton, pose).translation();
+    if (!landed) landed = reached;
+    EXPECT_LT((reached - *landed).norm(), 1e-3) << "target " << d << " m from the shoulder";
+    EXPECT_GE((reached - palm.translation()).dot(chain.linear() * direction), -1e-6) << d;
+  }
+  EXPECT_GT(too_close, 10);
+}
 
 TEST(Run, AnImpossibleTaskSaysWhichStageFailed) {
   Loaded loaded = load_builtin("mariachi");
