@@ -29,40 +29,6 @@ int HandTrack::frames_beyond_limits() const {
   return static_cast<int>(std::count(beyond_limits.begin(), beyond_limits.end(), 1));
 }
 
-namespace {
-
-// Where no swivel is within the limits the IK keeps the elbow where it was,
-// so the swivel drifts and jumps back when the limits allow it again; instead
-// the run is bridged: the swivel goes linearly from the last feasible value
-// before it to the first after it (the motion is known in advance).
-void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, HandTrack& hand) {
-  ActorAnimation& animated = animation.actors[actor];
-  const retarget::SkeletonArm& arm = cast.actors[actor].arm(hand.grasp.hand);
-  const int frames = animation.frame_count();
-  for (int first = 0; first < frames;) {
-    if (!hand.beyond_limits[first]) {
-      ++first;
-      continue;
-    }
-    int last = first;
-    while (last + 1 < frames && hand.beyond_limits[last + 1]) ++last;
-    const double before =
-        first > 0 ? hand.swivel[first - 1] : hand.swivel[last + 1 < frames ? last + 1 : first];
-    const double after = last + 1 < frames ? hand.swivel[last + 1] : before;
-    for (int f = first; f <= last; ++f) {
-      const double t = static_cast<double>(f - first + 1) / (last - first + 2);
-      const GraspResult result =
-          solve_grasp(arm, animated.clip.skeleton, palm_world(animation.object[f], hand.grasp),
-                      (1 - t) * before + t * after, animated.clip.frames[f], true);
-      hand.swivel[f] = result.swivel;
-      hand.error[f] = result.error;
-    }
-    first = last + 1;
-  }
-}
-
-}  // namespace
-
 core::Result<Animation> animate(const TimedPath& timed, const scenes::Scene& scene, const Cast& cast,
                                 StageSeconds* seconds) {
   Animation animation;
@@ -102,7 +68,7 @@ core::Result<Animation> animate(const TimedPath& timed, const scenes::Scene& sce
     }
     for (int f = 0; f < frames; ++f) resolve_grasps(animation, cast, static_cast<int>(a), f);
     for (auto& hand : actor.hands)
-      if (hand.holds) bridge_infeasible_runs(animation, cast, static_cast<int>(a), hand);
+      if (hand.holds) bridge_infeasible_runs(animation, cast, static_cast<int>(a), hand, 0, frames - 1);
   }
   if (seconds) seconds->manipulation = seconds_since(begin);
   return animation;
@@ -127,6 +93,37 @@ void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame
     hand.swivel[frame] = result.swivel;
     hand.error[frame] = result.error;
     hand.beyond_limits[frame] = result.status == retarget::ArmIkStatus::kNoFeasibleSwivel;
+  }
+}
+
+// Where no swivel is within the limits the IK keeps the elbow where it was,
+// so the swivel drifts and jumps back when the limits allow it again; instead
+// the run is bridged: the swivel goes linearly from the last feasible value
+// before it to the first after it (the motion is known in advance).
+void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, HandTrack& hand, int from,
+                            int to) {
+  ActorAnimation& animated = animation.actors[actor];
+  const retarget::SkeletonArm& arm = cast.actors[actor].arm(hand.grasp.hand);
+  const int frames = animation.frame_count();
+  for (int first = std::max(0, from); first <= std::min(frames - 1, to);) {
+    if (!hand.beyond_limits[first]) {
+      ++first;
+      continue;
+    }
+    int last = first;
+    while (last + 1 < frames && hand.beyond_limits[last + 1]) ++last;
+    const double before =
+        first > 0 ? hand.swivel[first - 1] : hand.swivel[last + 1 < frames ? last + 1 : first];
+    const double after = last + 1 < frames ? hand.swivel[last + 1] : before;
+    for (int f = first; f <= last; ++f) {
+      const double t = static_cast<double>(f - first + 1) / (last - first + 2);
+      const GraspResult result =
+          solve_grasp(arm, animated.clip.skeleton, palm_world(animation.object[f], hand.grasp),
+                      (1 - t) * before + t * after, animated.clip.frames[f], true);
+      hand.swivel[f] = result.swivel;
+      hand.error[f] = result.error;
+    }
+    first = last + 1;
   }
 }
 

@@ -51,4 +51,10 @@ core::Result<Animation> animate(const TimedPath& timed, const scenes::Scene& sce
 // (after tuning moved it), keeping each arm's swivel as close as possible.
 void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame);
 
+// Re-solves the runs of frames within [first, last] on which `hand` of actor
+// a found no swivel within its joint limits, with the swivel going linearly
+// from the feasible value before the run to the one after it.
+void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, HandTrack& hand, int first,
+                            int last);
+
 }  // namespace eugene::pipeline

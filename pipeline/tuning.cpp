@@ -148,6 +148,7 @@ class Tuner {
     int first = 0;
     std::vector<std::vector<mocap::Pose>> poses;  // per actor, frames first..
     std::vector<std::array<std::vector<double>, 2>> swivel, error;
+    std::vector<std::array<std::vector<unsigned char>, 2>> beyond_limits;
     std::vector<Transform> object;
   };
 
@@ -213,12 +214,15 @@ class Tuner {
     for (const ActorAnimation& actor : animation_.actors) {
       s.poses.emplace_back(actor.clip.frames.begin() + first, actor.clip.frames.begin() + last + 1);
       std::array<std::vector<double>, 2> sw, er;
+      std::array<std::vector<unsigned char>, 2> beyond;
       for (int h = 0; h < 2; ++h) {
-        if (!actor.hands[h].holds) continue;
-        sw[h].assign(actor.hands[h].swivel.begin() + first, actor.hands[h].swivel.begin() + last + 1);
-        er[h].assign(actor.hands[h].error.begin() + first, actor.hands[h].error.begin() + last + 1);
+        const HandTrack& hand = actor.hands[h];
+        if (!hand.holds) continue;
+        sw[h].assign(hand.swivel.begin() + first, hand.swivel.begin() + last + 1);
+        er[h].assign(hand.error.begin() + first, hand.error.begin() + last + 1);
+        beyond[h].assign(hand.beyond_limits.begin() + first, hand.beyond_limits.begin() + last + 1);
       }
-      s.swivel.push_back(sw), s.error.push_back(er);
+      s.swivel.push_back(sw), s.error.push_back(er), s.beyond_limits.push_back(beyond);
     }
     s.object.assign(animation_.object.begin() + first, animation_.object.begin() + last + 1);
     return s;
@@ -232,6 +236,8 @@ class Tuner {
         if (!actor.hands[h].holds) continue;
         std::copy(s.swivel[a][h].begin(), s.swivel[a][h].end(), actor.hands[h].swivel.begin() + s.first);
         std::copy(s.error[a][h].begin(), s.error[a][h].end(), actor.hands[h].error.begin() + s.first);
+        std::copy(s.beyond_limits[a][h].begin(), s.beyond_limits[a][h].end(),
+                  actor.hands[h].beyond_limits.begin() + s.first);
       }
     }
     std::copy(s.object.begin(), s.object.end(), animation_.object.begin() + s.first);
@@ -286,11 +292,46 @@ class Tuner {
     const int first = lo(block), last = hi(block);
     const Saved saved = save(first, last);
     const Hits before = hits(first, last);
+    const std::vector<double> steps_before = largest_steps(first, last);
     bool ok = true;
     for (int f = first; f <= last; ++f) ok = change(f, profile(f, block, blend_)) && ok;
-    if (ok && clear(first, last, before)) return true;
+    // Re-solved arms that found no feasible swivel are bridged, as the
+    // manipulation stage does.
+    for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a) {
+      for (HandTrack& hand : animation_.actors[a].hands)
+        if (hand.holds) bridge_infeasible_runs(animation_, cast_, a, hand, first, last);
+    }
+    if (ok && clear(first, last, before) && no_new_pop(first, last, steps_before)) return true;
     restore(saved);
     return false;
+  }
+
+  // Per actor, the largest frame-to-frame joint rotation [rad] over frames
+  // first - 1 .. last + 1.
+  std::vector<double> largest_steps(int first, int last) const {
+    std::vector<double> largest;
+    for (const ActorAnimation& actor : animation_.actors) {
+      double step = 0.0;
+      for (int f = std::max(1, first); f <= std::min(frames() - 1, last + 1); ++f) {
+        const mocap::Pose& a = actor.clip.frames[f - 1];
+        const mocap::Pose& b = actor.clip.frames[f];
+        for (std::size_t j = 0; j < a.rotations.size(); ++j)
+          step = std::max(step, core::rotation_angle_between(a.rotations[j], b.rotations[j]));
+      }
+      largest.push_back(step);
+    }
+    return largest;
+  }
+
+  // A change may not make any joint move faster between frames than it did
+  // there before, or than the walk itself does anywhere: no pop.
+  bool no_new_pop(int first, int last, const std::vector<double>& before) const {
+    const std::vector<double> after = largest_steps(first, last);
+    for (std::size_t a = 0; a < after.size(); ++a) {
+      const double walk = animation_.actors[a].locomotion.report.max_joint_step_rad;
+      if (after[a] > std::max(before[a], walk) + 1e-9) return false;
+    }
+    return true;
   }
 
   // Smallest x in (0, max] for which test(x) holds, assuming monotonicity; nullopt when test(max) fails.
