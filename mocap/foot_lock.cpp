@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <optional>
 #include <utility>
 
@@ -15,6 +17,44 @@ using core::Vec2;
 
 // Fraction of the leg's length beyond which pins are approached softly.
 constexpr double kSoftReach = 0.97;
+// [s] the longest time a foot may leave the floor inside one contact.
+constexpr double kMaxGap = 0.1;
+// Of the DESIGN §5 contact speed: the fastest a heel still within the
+// contact height moves on the floor as it peels off about the toe.
+constexpr double kHeelPeelSpeed = 0.9;
+// Of max_heel_step_: how fast a heel above the contact height catches up
+// with the captured roll.
+constexpr double kCatchUp = 3.0;
+// Of the span between the soft and the full reach: how far beyond the soft
+// reach a gradually rolling heel may go, where the soft reach draws it in
+// by a millimetre at most.
+constexpr double kRollingSlack = 0.3;
+// [m] the most the pelvis comes down for the legs to reach their pins.
+constexpr double kMaxLowering = 0.04;
+// [m] a lowering aims this much within the soft reach: the second plan's
+// pins can differ a little from the first's.
+constexpr double kLoweringMargin = 0.005;
+// [s] half-width of the smooth bump a pelvis lowering is spread over.
+constexpr double kLoweringSpread = 0.15;
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+// The pelvis's forward direction on the floor: (left hip - right hip) x up.
+Vec3 pelvis_forward(const WorldPose& world, const JointRoles& roles) {
+  const Vec3 across = world.positions[roles.left_leg.hip] - world.positions[roles.right_leg.hip];
+  return across.cross(Vec3::UnitZ()).normalized();
+}
+
+// How far `hip` must come down for `target` to be within `radius` of it
+// (all [m, world]); infinite when no height reaches it.
+double lowering_to_reach(const Vec3& hip, const Vec3& target, double radius) {
+  const double across2 = (target - hip).head<2>().squaredNorm();
+  if (across2 >= radius * radius) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, hip.z() - target.z() - std::sqrt(radius * radius - across2));
+}
 
 // The point at distance `radius` from `hip` and `foot_length` from `toe`
 // nearest `preferred` (all [m, world]): where an ankle turned about its toe
@@ -34,6 +74,267 @@ std::optional<Vec3> point_within_reach(const Vec3& hip, double radius, const Vec
   return centre + circle * off.normalized();
 }
 
+// A foot off the floor for a frame or two within a contact (a vote
+// flickering near its threshold) keeps its pins: it would hop otherwise.
+void close_gaps(std::vector<unsigned char>& heel, std::vector<unsigned char>& toe, int max_gap) {
+  const int frames = static_cast<int>(heel.size());
+  for (int f = 1; f < frames;) {
+    if (heel[f] || toe[f]) {
+      ++f;
+      continue;
+    }
+    int end = f;
+    while (end < frames && !heel[end] && !toe[end]) ++end;
+    if (end < frames && end - f <= max_gap) {
+      for (int g = f; g < end; ++g) {
+        heel[g] = heel[f - 1];
+        toe[g] = toe[f - 1];
+      }
+    }
+    f = end;
+  }
+}
+
+// `target` with the ankle turned about `toe` (its pin [m, world]) from
+// `before` no farther than `max_step` [m] on the floor, unless the leg (hip
+// [m, world]) reaches no nearer than `max_reach` [m]: then as near as it
+// does. (The target itself is within reach.)
+FootTarget rolled_toward(const Vec3& before, const Vec3& toe, double max_step, const Vec3& hip,
+                         double max_reach, FootTarget target) {
+  if ((target.ankle - before).head<2>().norm() <= max_step) return target;
+  const Vec3 from = before - toe;
+  const Quat full = Quat::FromTwoVectors(from, target.ankle - toe);
+  const auto turned = [&](double fraction) -> Vec3 {
+    return toe + Quat::Identity().slerp(fraction, full) * from;
+  };
+  const auto bisect = [](double low, double high, const auto& past) {
+    for (int i = 0; i < 30; ++i) {
+      const double middle = 0.5 * (low + high);
+      (past(middle) ? high : low) = middle;
+    }
+    return std::pair{low, high};
+  };
+  double fraction =
+      bisect(0.0, 1.0, [&](double x) { return (turned(x) - before).head<2>().norm() > max_step; }).first;
+  if ((turned(fraction) - hip).norm() > max_reach) {
+    fraction = bisect(fraction, 1.0, [&](double x) { return (turned(x) - hip).norm() <= max_reach; }).second;
+  }
+  const Vec3 ankle = turned(fraction);
+  target.turn = Quat::FromTwoVectors(toe - target.ankle, toe - ankle) * target.turn;
+  target.ankle = ankle;
+  return target;
+}
+
+// Plans one foot over the whole motion (see foot_lock.h).
+struct FootPlanner {
+  const LegRoles& leg;
+  const JointRoles& roles;
+  const std::vector<WorldPose>& blended;  // before locking, pelvis lowered by `lowered`
+  const std::vector<double>& lowered;     // [m] per frame
+  double ankle_floor, toe_floor;          // [m] planted heights
+  double max_heel_step;                   // [m/frame] of a rolling heel near the floor
+
+  // One contact's pins [m, world] and its foot direction on the floor.
+  struct Pins {
+    Vec2 direction = Vec2::UnitX();
+    Vec3 heel = Vec3::Zero(), toe = Vec3::Zero();
+  };
+
+  // Per frame, where the foot goes; raises `lowering` [m] per frame to
+  // what the pins ask of the pelvis.
+  std::vector<FootTarget> plan(const std::vector<unsigned char>& heel, const std::vector<unsigned char>& toe,
+                               std::vector<double>& lowering) const {
+    const int frames = static_cast<int>(blended.size());
+    std::vector<FootTarget> targets(blended.size());
+    std::vector<unsigned char> fixed(blended.size(), 0);
+    for (int begin = 0; begin < frames;) {
+      if (!heel[begin] && !toe[begin]) {
+        ++begin;
+        continue;
+      }
+      int end = begin;
+      while (end < frames && (heel[end] || toe[end])) ++end;
+      plan_contact(begin, end, heel, toe, pins_of(begin, end, heel, toe), targets, fixed, lowering);
+      begin = end;
+    }
+    ease_between_pins(fixed, targets);
+    return targets;
+  }
+
+  bool has_toe() const { return leg.toe >= 0; }
+  const Vec3& ankle(int f) const { return blended[f].positions[leg.ankle]; }
+  Vec3 foot(int f) const { return has_toe() ? Vec3(blended[f].positions[leg.toe] - ankle(f)) : Vec3::Zero(); }
+  double foot_length() const { return has_toe() ? foot(0).norm() : 0.0; }
+
+  // The ankle→toe vector pointing along `direction` on the floor with the
+  // toe at its planted height when the ankle is at its own.
+  Vec3 flat_foot(const Vec2& direction) const {
+    const double rise = toe_floor - ankle_floor;
+    const double along = std::sqrt(std::max(0.0, foot_length() * foot_length() - rise * rise));
+    return {along * direction.x(), along * direction.y(), rise};
+  }
+
+  // The turn about the vertical that points `foot_vector` along `direction`.
+  static Quat yaw_toward(const Vec3& foot_vector, const Vec2& direction) {
+    const Vec2 along = foot_vector.head<2>();
+    if (along.squaredNorm() < 1e-12) return Quat::Identity();
+    const double angle =
+        std::atan2(along.x() * direction.y() - along.y() * direction.x(), along.dot(direction));
+    return Quat(Eigen::AngleAxisd(angle, Vec3::UnitZ()));
+  }
+
+  // The contact's pins, from the blended foot over the whole contact: its
+  // mean direction (over flat frames if any), the heel's mean place, and the
+  // toe a flat foot's length ahead of it.
+  Pins pins_of(int begin, int end, const std::vector<unsigned char>& heel,
+               const std::vector<unsigned char>& toe) const {
+    Vec2 direction = Vec2::Zero(), heel_sum = Vec2::Zero(), toe_sum = Vec2::Zero();
+    int heel_frames = 0, toe_frames = 0;
+    bool any_flat = false;
+    for (int f = begin; f < end; ++f) any_flat = any_flat || (heel[f] && toe[f]);
+    for (int f = begin; f < end; ++f) {
+      const Vec2 along = foot(f).head<2>();
+      if ((!any_flat || (heel[f] && toe[f])) && along.squaredNorm() > 1e-12) direction += along.normalized();
+      if (heel[f]) {
+        heel_sum += ankle(f).head<2>();
+        ++heel_frames;
+      }
+      if (toe[f]) {
+        toe_sum += ankle(f).head<2>() + foot(f).head<2>();
+        ++toe_frames;
+      }
+    }
+    Pins pins;
+    if (direction.squaredNorm() > 1e-12) pins.direction = direction.normalized();
+    const Vec2 flat_along = flat_foot(pins.direction).head<2>();
+    const Vec2 heel_pin =
+        heel_frames > 0 ? Vec2(heel_sum / heel_frames) : Vec2(toe_sum / toe_frames - flat_along);
+    pins.heel = Vec3(heel_pin.x(), heel_pin.y(), ankle_floor);
+    pins.toe = Vec3(heel_pin.x() + flat_along.x(), heel_pin.y() + flat_along.y(), toe_floor);
+    return pins;
+  }
+
+  void plan_contact(int begin, int end, const std::vector<unsigned char>& heel,
+                    const std::vector<unsigned char>& toe, const Pins& pins, std::vector<FootTarget>& targets,
+                    std::vector<unsigned char>& fixed, std::vector<double>& lowering) const {
+    bool peeled = false, lifted = false;
+    std::optional<Quat> flat_turn;  // the last flat frame's
+    for (int f = begin; f < end; ++f) {
+      const WorldPose& world = blended[f];
+      const Vec3& hip = world.positions[leg.hip];
+      const Vec3& knee = world.positions[leg.knee];
+      const double reach = (knee - hip).norm() + (ankle(f) - knee).norm();
+      const double soft = kSoftReach * reach;
+      const Vec3 foot_vector = foot(f);
+      // What the contact asks of the pelvis's height before any peel: the
+      // heel on its pin on heel frames, the toe on its pin with the captured
+      // foot rotation otherwise.
+      const Vec3 wanted_ankle =
+          heel[f]
+              ? pins.heel
+              : Vec3(pins.toe - flat_turn.value_or(yaw_toward(foot_vector, pins.direction)) * foot_vector);
+      lowering[f] = std::max(lowering[f], lowering_to_reach(hip, wanted_ankle, soft - kLoweringMargin));
+      bool h = heel[f] && !peeled;
+      bool t = has_toe() && !lifted && (toe[f] || peeled);
+      // Late in a stance, with the heel's pin behind the hip, the leg may no
+      // longer reach it on the floor: the heel peels off and the toe carries
+      // the foot until it leaves the floor too. (A heel strike ahead of the
+      // hip on a straight leg is not late.)
+      if (h && (pins.heel - hip).norm() > soft && (pins.heel - hip).dot(pelvis_forward(world, roles)) < 0.0) {
+        peeled = true;
+        h = false;
+        t = has_toe() && !lifted;
+      }
+      FootTarget& target = targets[f];
+      if (h && t) {
+        target.ankle = pins.heel;
+        target.turn = Quat::FromTwoVectors(foot_vector, flat_foot(pins.direction));
+        flat_turn = target.turn;
+      } else if (h) {
+        // Heel strike to toe-down: the captured pitch, turned to the
+        // contact's direction; a toe below the floor is turned up onto it.
+        target.ankle = pins.heel;
+        target.turn = yaw_toward(foot_vector, pins.direction);
+        if (has_toe() && ankle_floor + (target.turn * foot_vector).z() < toe_floor) {
+          target.turn = Quat::FromTwoVectors(foot_vector, flat_foot(pins.direction));
+        }
+      } else if (t) {
+        // The ankle follows the captured foot rotation (with the last flat
+        // turn) about the toe; where the leg would not reach, the heel rises
+        // further about the toe, and where even that is out of reach the toe
+        // leaves the floor for the rest of this contact.
+        Quat turn = flat_turn.value_or(yaw_toward(foot_vector, pins.direction));
+        Vec3 ankle_target = pins.toe - turn * foot_vector;
+        if (ankle_target.z() < ankle_floor) {
+          // A heel that would go through the floor (a toe planted before the
+          // heel strikes): the foot lies flat instead.
+          turn = Quat::FromTwoVectors(foot_vector, flat_foot(pins.direction));
+          ankle_target = pins.heel;
+        }
+        if ((ankle_target - hip).norm() <= soft) {
+          target.ankle = ankle_target;
+          target.turn = turn;
+        } else if (const auto pivoted =
+                       point_within_reach(hip, soft, pins.toe, foot_length(), ankle_target)) {
+          target.ankle = *pivoted;
+          target.turn = Quat::FromTwoVectors(turn * foot_vector, pins.toe - *pivoted) * turn;
+        } else {
+          lifted = true;
+          t = false;
+        }
+        if (t && f > begin && fixed[f - 1]) {
+          // A heel still near the floor (in the blend) rolls up gradually
+          // if the leg reaches, a little beyond the soft reach if need be
+          // (the pelvis comes down for it on the next plan); higher up, it
+          // catches up with the captured roll over a few frames.
+          const bool low = ankle(f).z() + lowered[f] - ankle_floor < ContactThresholds{}.height;
+          target =
+              rolled_toward(targets[f - 1].ankle, pins.toe, low ? max_heel_step : kCatchUp * max_heel_step,
+                            hip, soft + kRollingSlack * (reach - soft), target);
+          lowering[f] = std::max(lowering[f], lowering_to_reach(hip, target.ankle, soft - kLoweringMargin));
+        }
+      }
+      target.heel_pinned = h;
+      target.toe_pinned = t;
+      fixed[f] = h || t;
+    }
+  }
+
+  // Between pinned frames the correction of the ankle and the turn of the
+  // foot go smoothly from one pinned frame's to the next's; before the first
+  // and after the last they hold.
+  void ease_between_pins(const std::vector<unsigned char>& fixed, std::vector<FootTarget>& targets) const {
+    const int frames = static_cast<int>(targets.size());
+    const auto correction = [&](int f) -> Vec3 { return targets[f].ankle - ankle(f); };
+    for (int begin = 0; begin < frames;) {
+      if (fixed[begin]) {
+        ++begin;
+        continue;
+      }
+      int end = begin;
+      while (end < frames && !fixed[end]) ++end;
+      const int before = begin - 1;  // -1: none
+      const int after = end < frames ? end : -1;
+      for (int f = begin; f < end; ++f) {
+        Vec3 shift = Vec3::Zero();
+        Quat turn = Quat::Identity();
+        if (before >= 0 && after >= 0) {
+          const double u = smoothstep(static_cast<double>(f - before) / (after - before));
+          shift = (1.0 - u) * correction(before) + u * correction(after);
+          turn = targets[before].turn.slerp(u, targets[after].turn);
+        } else if (before >= 0 || after >= 0) {
+          const int held = before >= 0 ? before : after;
+          shift = correction(held);
+          turn = targets[held].turn;
+        }
+        targets[f].ankle = ankle(f) + shift;
+        targets[f].turn = turn;
+      }
+      begin = end;
+    }
+  }
+};
+
 }  // namespace
 
 void world_pose(const Skeleton& skeleton, const Pose& pose, WorldPose& world) {
@@ -52,150 +353,86 @@ void world_pose(const Skeleton& skeleton, const Pose& pose, WorldPose& world) {
   }
 }
 
-FootLocker::FootLocker(const MotionLibrary& library, int release_frames, double fps)
+FootLocker::FootLocker(const MotionLibrary& library, double fps)
     : skeleton_(&library.skeleton()),
       roles_(library.roles()),
-      release_frames_(std::max(0, release_frames)),
-      max_contact_step_(ContactThresholds{}.speed / fps),
+      max_gap_frames_(std::max(1, static_cast<int>(std::lround(kMaxGap * fps)))),
+      max_heel_step_(kHeelPeelSpeed * ContactThresholds{}.speed / fps),
+      lowering_spread_frames_(std::max(1, static_cast<int>(std::lround(kLoweringSpread * fps)))),
       ankle_floor_height_(library.ankle_rest_height()),
       toe_floor_height_(library.toe_rest_height()) {}
 
-void FootLocker::apply(const FootPlant& plant, const WorldPose& world, Pose& pose, FootLockStats& stats) {
-  lock_leg(roles_.left_leg, feet_[0], plant.heel[0], plant.toe[0], world, pose, stats);
-  lock_leg(roles_.right_leg, feet_[1], plant.heel[1], plant.toe[1], world, pose, stats);
+void FootLocker::plan(const std::vector<WorldPose>& blended, const std::vector<FootPlant>& plants,
+                      const std::vector<double>& lowered) {
+  needed_lowering_.assign(blended.size(), 0.0);
+  targets_[0] = plan_foot(roles_.left_leg, 0, blended, plants, lowered, needed_lowering_);
+  targets_[1] = plan_foot(roles_.right_leg, 1, blended, plants, lowered, needed_lowering_);
 }
 
-void FootLocker::lock_leg(const LegRoles& leg, FootState& s, bool heel, bool toe, const WorldPose& world,
-                          Pose& pose, FootLockStats& stats) {
-  const bool has_toe = leg.toe >= 0;
-  toe = toe && has_toe;
-  const Vec3& ankle = world.positions[leg.ankle];
-  const Vec2 ankle_xy = ankle.head<2>();
-  const Vec3 foot = has_toe ? Vec3(world.positions[leg.toe] - ankle) : Vec3::Zero();
+std::vector<double> FootLocker::pelvis_lowering(const std::vector<double>& lowered) const {
+  // Each frame's need is spread over a smooth bump around it, the largest
+  // bump covering a frame deciding, so the pelvis goes down and up smoothly.
+  const int frames = static_cast<int>(needed_lowering_.size());
+  std::vector<double> more(needed_lowering_.size(), 0.0);
+  for (int g = 0; g < frames; ++g) {
+    if (needed_lowering_[g] <= 0.0) continue;
+    for (int f = std::max(0, g - lowering_spread_frames_);
+         f <= std::min(frames - 1, g + lowering_spread_frames_); ++f) {
+      const double c = std::cos(0.5 * std::numbers::pi * (f - g) / (lowering_spread_frames_ + 1.0));
+      more[f] = std::max(more[f], needed_lowering_[g] * c * c);
+    }
+  }
+  std::vector<double> total(more.size());
+  for (int f = 0; f < frames; ++f) total[f] = std::min(kMaxLowering, lowered[f] + more[f]);
+  return total;
+}
+
+std::vector<FootTarget> FootLocker::plan_foot(const LegRoles& leg, int foot,
+                                              const std::vector<WorldPose>& blended,
+                                              const std::vector<FootPlant>& plants,
+                                              const std::vector<double>& lowered,
+                                              std::vector<double>& lowering) const {
+  const std::size_t frames = blended.size();
+  std::vector<unsigned char> heel(frames), toe(frames);
+  for (std::size_t f = 0; f < frames; ++f) {
+    heel[f] = plants[f].heel[foot];
+    toe[f] = leg.toe >= 0 && plants[f].toe[foot];
+  }
+  close_gaps(heel, toe, max_gap_frames_);
+  const FootPlanner planner{.leg = leg,
+                            .roles = roles_,
+                            .blended = blended,
+                            .lowered = lowered,
+                            .ankle_floor = ankle_floor_height_,
+                            .toe_floor = toe_floor_height_,
+                            .max_heel_step = max_heel_step_};
+  return planner.plan(heel, toe, lowering);
+}
+
+void FootLocker::apply(int frame, const WorldPose& world, Pose& pose, FootLockStats& stats) const {
+  lock_leg(roles_.left_leg, targets_[0][frame], world, pose, stats);
+  lock_leg(roles_.right_leg, targets_[1][frame], world, pose, stats);
+}
+
+void FootLocker::lock_leg(const LegRoles& leg, const FootTarget& planned, const WorldPose& world, Pose& pose,
+                          FootLockStats& stats) const {
   const Vec3& hip = world.positions[leg.hip];
-  const double reach = (world.positions[leg.knee] - hip).norm() + (ankle - world.positions[leg.knee]).norm();
+  const Vec3& knee = world.positions[leg.knee];
+  const Vec3& ankle = world.positions[leg.ankle];
+  const bool pinned = planned.heel_pinned || planned.toe_pinned;
+  if (pinned) ++stats.pinned_foot_frames;
+  if ((planned.ankle - ankle).squaredNorm() < 1e-18 && planned.turn.vec().squaredNorm() < 1e-18) return;
+  stats.max_correction = std::max(stats.max_correction, (planned.ankle - ankle).head<2>().norm());
+
+  const double reach = (knee - hip).norm() + (ankle - knee).norm();
   const double soft = kSoftReach * reach;
-  const double rise = toe_floor_height_ - ankle_floor_height_;  // [m] toe above ankle on a flat foot
-  const bool was_pinned = s.heel_pinned || s.toe_pinned;
-  const bool was_flat = s.heel_pinned && s.toe_pinned;
-  const bool was_toe = s.toe_pinned;
-
-  // A joint of the blended motion that is low and slow is on the floor by
-  // the DESIGN §5 test, whatever the contact vote says: it stays pinned.
-  const auto on_floor = [&](const Vec3& now, const std::optional<Vec3>& before, double floor_height) {
-    return before && now.z() - floor_height < ContactThresholds{}.height &&
-           (now - *before).head<2>().norm() < max_contact_step_;
-  };
-  const Vec3 toe_now = ankle + foot;
-  heel = heel || on_floor(ankle, s.blended_ankle, ankle_floor_height_);
-  toe = toe || (has_toe && on_floor(toe_now, s.blended_toe, toe_floor_height_));
-  s.blended_ankle = ankle;
-  if (has_toe) s.blended_toe = toe_now;
-
-  // Late in a stance, with the heel's pin behind the hip, the leg may no
-  // longer reach it on the floor: the heel peels off (or is not put down)
-  // and the toe carries the foot until it leaves the floor too. (A heel
-  // strike ahead of the hip on a straight leg is not late.)
-  const Vec3 across = world.positions[roles_.left_leg.hip] - world.positions[roles_.right_leg.hip];
-  const Vec3 forward = across.cross(Vec3::UnitZ()).normalized();
-  if (!toe) s.heel_peeled = s.toe_lifted = false;
-  toe = toe && !s.toe_lifted;
-  if (heel) {
-    const Vec2 pin = s.heel_pinned ? s.heel_pin : Vec2(ankle_xy + s.correction);
-    const Vec3 heel_on_floor(pin.x(), pin.y(), ankle_floor_height_);
-    if ((heel_on_floor - hip).norm() > soft && (heel_on_floor - hip).dot(forward) < 0.0) s.heel_peeled = true;
-  }
-  heel = heel && !s.heel_peeled;
-  // The ankle→toe vector pointing along `direction` on the floor with the toe
-  // at its planted height when the ankle is at its own.
-  const auto flat_foot = [&](const Vec2& direction) {
-    const double along = std::sqrt(std::max(0.0, foot.squaredNorm() - rise * rise));
-    return Vec3(along * direction.x(), along * direction.y(), rise);
-  };
-
-  // Pins start where the corrected foot is drawn, so locking never jumps.
-  // A foot that flattens keeps whichever of its pins it already had.
-  const Vec2 flat_along = flat_foot((s.turn * foot).head<2>().normalized()).head<2>();
-  if (heel && !s.heel_pinned) {
-    s.heel_pin = toe && s.toe_pinned ? Vec2(s.toe_pin - flat_along) : Vec2(ankle_xy + s.correction);
-  }
-  if (toe && heel && !s.toe_pinned) s.toe_pin = s.heel_pin + flat_along;
-  if (toe && !heel && !s.toe_pinned) s.toe_pin = ankle_xy + s.correction + (s.turn * foot).head<2>();
-  if (toe && !heel && was_flat) s.toe_pin = s.toe_drawn;
-  // The ankle when the toe carries the foot (heel-off to toe-off): it
-  // follows the captured foot rotation (with the turn of the flat foot) about
-  // the toe, so the heel rises as captured; where the leg would not reach,
-  // the heel rises further about the toe, and where even that is out of
-  // reach the toe leaves the floor for the rest of this contact.
-  std::optional<std::pair<Vec3, Quat>> carried;  // ankle [m, world], turn
-  if (toe && !heel) {
-    const Vec3 toe_point(s.toe_pin.x(), s.toe_pin.y(), toe_floor_height_);
-    const Vec3 ankle_target = toe_point - s.turn * foot;
-    if ((ankle_target - hip).norm() <= soft) {
-      carried.emplace(ankle_target, s.turn);
-    } else if (const auto pivoted = point_within_reach(hip, soft, toe_point, foot.norm(), ankle_target)) {
-      carried.emplace(*pivoted, Quat::FromTwoVectors(s.turn * foot, toe_point - *pivoted) * s.turn);
-    } else {
-      s.toe_lifted = true;
-      toe = false;
-    }
-  }
-  s.heel_pinned = heel;
-  s.toe_pinned = toe;
-
-  if (heel && toe) {
-    // Flat foot: the ankle stays on its pin and the foot turns about it to
-    // put the toe on its pin, so neither joint drifts with the blended foot
-    // (whose pitch can differ from the floor's by a few degrees).
-    s.correction = s.heel_pin - ankle_xy;
-    const Vec2 along = s.toe_pin - s.heel_pin;
-    if (along.squaredNorm() > 1e-8 && foot.squaredNorm() > 1e-8) {
-      s.turn = Quat::FromTwoVectors(foot, flat_foot(along.normalized()));
-    }
-    s.applied_turn = s.turn;
-    s.lift = ankle_floor_height_ - ankle.z();
-  } else if (toe) {
-    s.applied_turn = carried->second;
-    s.correction = carried->first.head<2>() - ankle_xy;
-    s.lift = carried->first.z() - ankle.z();
-  } else {
-    // A toe leaving the floor releases the foot's turn even when the heel
-    // stays down (its place and height are then the heel's pin).
-    if (was_pinned && (!heel || was_toe)) {
-      s.release = {s.correction, s.applied_turn, s.lift};
-      s.release_left = release_frames_;
-    }
-    const double fade =
-        s.release_left > 0 ? static_cast<double>(s.release_left) / (release_frames_ + 1) : 0.0;
-    s.correction = fade * s.release.correction;
-    s.turn = Quat::Identity().slerp(fade, s.release.turn);
-    s.lift = fade * s.release.lift;
-    if (s.release_left > 0) --s.release_left;
-    s.applied_turn = s.turn;
-    if (heel) {
-      // Heel strike to toe-down: the ankle stays on its pin; a toe reaching
-      // below the floor is turned up onto it.
-      s.correction = s.heel_pin - ankle_xy;
-      s.lift = ankle_floor_height_ - ankle.z();
-      const Vec3 turned = s.turn * foot;
-      if (has_toe && ankle_floor_height_ + turned.z() < toe_floor_height_ && turned.head<2>().norm() > 1e-4) {
-        s.applied_turn = Quat::FromTwoVectors(foot, flat_foot(turned.head<2>().normalized()));
-      }
-    }
-  }
-  if (s.heel_pinned || s.toe_pinned) ++stats.pinned_foot_frames;
-  if (s.correction.squaredNorm() == 0.0 && s.lift == 0.0 && s.applied_turn.vec().squaredNorm() == 0.0) {
-    s.toe_drawn = ankle_xy + foot.head<2>();
-    return;
-  }
-  stats.max_correction = std::max(stats.max_correction, s.correction.norm());
-
-  Vec3 target(ankle.x() + s.correction.x(), ankle.y() + s.correction.y(), ankle.z() + s.lift);
+  const Vec3 forward = pelvis_forward(world, roles_);
+  Vec3 target = planned.ankle;
   // Soft reach: near full extension a target behind the hip is drawn in
-  // smoothly instead of clamped, so a pin that falls behind lets the knee
-  // keep a little bend rather than the leg locking straight and snapping
-  // bent when the pin is released. Ahead of the hip (a heel strike on a
-  // straight leg) the hip comes toward the pin, and the leg may straighten.
+  // smoothly instead of clamped, so the knee keeps a little bend rather than
+  // the leg locking straight and snapping bent. Pinned targets behind the hip
+  // are within it by construction; ahead of the hip (a heel strike on a
+  // straight leg) the leg may straighten.
   const double wanted = (target - hip).norm();
   if (wanted > soft && reach > soft && (target - hip).dot(forward) < 0.0) {
     const double eased = soft + (reach - soft) * (1.0 - std::exp(-(wanted - soft) / (reach - soft)));
@@ -203,10 +440,9 @@ void FootLocker::lock_leg(const LegRoles& leg, FootState& s, bool heel, bool toe
   }
   // The pole: ahead of the knee along the pelvis's forward direction, where
   // knees bend; defined even for a straight leg.
-  const Vec3 pole = world.positions[leg.knee] + 0.5 * forward;
-  const TwoBoneIkSolution ik =
-      solve_two_bone_ik(world.positions[leg.hip], world.positions[leg.knee], ankle, target, pole);
-  if (ik.clamped && (s.heel_pinned || s.toe_pinned)) ++stats.reach_clamped;
+  const Vec3 pole = knee + 0.5 * forward;
+  const TwoBoneIkSolution ik = solve_two_bone_ik(hip, knee, ankle, target, pole);
+  if (ik.clamped && pinned) ++stats.reach_clamped;
 
   // New local rotations from world-frame deltas. Joints between hip and knee
   // or knee and ankle keep their locals and so follow their parents.
@@ -218,9 +454,8 @@ void FootLocker::lock_leg(const LegRoles& leg, FootState& s, bool heel, bool toe
   pose.rotations[leg.knee] = (knee_parent.conjugate() * ik.lower * world.rotations[leg.knee]).normalized();
   const Quat ankle_parent = ik.lower * parent_world(leg.ankle);
   // The foot keeps its captured rotation, turned by the lock.
-  const Quat foot_world = s.applied_turn * world.rotations[leg.ankle];
+  const Quat foot_world = planned.turn * world.rotations[leg.ankle];
   pose.rotations[leg.ankle] = (ankle_parent.conjugate() * foot_world).normalized();
-  s.toe_drawn = ik.end.head<2>() + (s.applied_turn * foot).head<2>();
 }
 
 }  // namespace eugene::mocap

@@ -1,36 +1,45 @@
 #pragma once
-// Foot locking (DESIGN §4): after blending, a planted foot is pinned where its
-// contact began and the leg is re-solved with two-bone IK; when the contact
-// ends the correction fades out over a few frames.
+// Foot locking (DESIGN §4), planned over the whole motion before any leg is
+// moved, as in footskate clean-up after Kovar, Schreiner & Gleicher 2002:
+// the motion is offline, so each contact's pin can be chosen knowing the
+// whole contact, and each correction can be eased in and out across the
+// swing instead of faded after the fact.
 //
-// Each foot has two pins, heel (ankle joint) and toe, on the floor: a pinned
-// joint is held at its place and at its planted height in the sources
+// A foot's contact is a run of frames on which its heel (ankle joint) or its
+// toe is planted (short gaps closed). Each contact gets one heel pin and one
+// toe pin, consistent with a flat foot: the heel pin is where the blended
+// ankle is on average over the contact's heel frames, and the toe pin lies a
+// flat foot's length from it along the contact's mean foot direction. Pins
+// are on the floor at the joints' planted heights in the sources
 // (MotionLibrary::ankle_rest_height, toe_rest_height), since blended cycles
-// put feet a few millimetres into or above the floor and captured toes rise
-// toward toe-off. A joint is planted when the blended cycles' contact vote
-// says so or the blended joint is low and slow by the DESIGN §5 test (so the
-// lock and the skate figure agree on what a contact is):
-//   heel only planted   (heel strike to toe-down) the ankle stays on its pin;
-//                       a toe that reaches below the floor is turned up;
-//   heel and toe        (flat foot) the ankle stays on its pin and the foot
-//                       turns about it to put the toe on its pin; a foot
-//                       that flattens keeps the pin it already had;
-//   toe only planted    (heel-off to toe-off) the toe stays on its pin and
-//                       the ankle follows the captured foot rotation about
-//                       it: the heel lifts as captured, and further where
-//                       the leg would not reach;
-//   neither             the last correction (place, turn, height) fades
-//                       linearly to zero.
-// Late in a stance (pin behind the hip, beyond 97 % of the leg's length) the
-// heel peels off and the toe carries the foot; a toe out of reach even then
-// leaves the floor for the rest of the contact. The IK pole is half a metre
-// ahead of the unlocked knee along the pelvis's forward direction: the knee
-// keeps its side, and a straight leg still has a bend plane. A pin is placed
-// where the corrected foot was drawn on the frame before, so locking never
-// jumps sideways. Bones are not stretched.
+// put feet a few millimetres into or above the floor. Within a contact:
+//   heel only planted   (heel strike to toe-down) the ankle is on its pin,
+//                       the foot keeps its captured pitch, turned to the
+//                       contact's direction; a toe below the floor is
+//                       turned up onto it;
+//   heel and toe        (flat foot) the ankle is on its pin and the foot lies
+//                       flat, so the toe is on its pin;
+//   toe only planted    (heel-off to toe-off) the toe is on its pin and the
+//                       foot turns about it with the captured foot rotation
+//                       (the turn of the last flat frame carried): the heel
+//                       lifts as captured, and further where the leg would
+//                       not reach; a toe out of reach even then leaves the
+//                       floor for the rest of the contact.
+// Late in a stance (heel pin behind the hip, beyond 97 % of the leg's
+// length) the heel peels off and the toe carries the foot. A heel that the
+// blend still has near the floor rolls up about the toe at most 0.9 × the
+// DESIGN §5 contact speed on the floor, so that a heel low and slow in the
+// blend stays slow; higher up it catches up with the captured roll within a
+// few frames. Where legs fall short of their pins, the pelvis comes down a
+// little (pelvis_lowering, at most 4 cm, smooth in time) and the plan is
+// made again. Between contacts the ankle's correction (place, height) and
+// the foot's turn go smoothly from the value at the end of one contact to
+// the value at the start of the next.
+// The IK pole is half a metre ahead of the unlocked knee along the pelvis's
+// forward direction: the knee keeps its side, and a straight leg still has a
+// bend plane. Bones are not stretched.
 
 #include <array>
-#include <optional>
 #include <vector>
 
 #include "mocap/motion_library.h"
@@ -58,51 +67,52 @@ struct FootPlant {
   std::array<bool, 2> toe{false, false};
 };
 
+// What locking does to one foot on one frame.
+struct FootTarget {
+  Vec3 ankle = Vec3::Zero();     // [m, world] where the ankle goes
+  Quat turn = Quat::Identity();  // [world] applied to the blended foot's world rotation
+  bool heel_pinned = false, toe_pinned = false;
+};
+
 class FootLocker {
  public:
-  // `fps` [frames/s] of the motion, for the DESIGN §5 contact speed.
-  FootLocker(const MotionLibrary& library, int release_frames, double fps);
+  // `fps` [frames/s] of the motion, for the longest gap closed in a contact.
+  FootLocker(const MotionLibrary& library, double fps);
 
-  // Corrects the leg joints' local rotations of `pose`, whose world
-  // transforms are `world` (left stale for the leg joints afterwards).
-  void apply(const FootPlant& plant, const WorldPose& world, Pose& pose, FootLockStats& stats);
+  // Plans both feet over the motion: `blended[f]` the world pose of frame f
+  // before locking, with its pelvis `lowered[f]` [m] below the blend's (see
+  // pelvis_lowering), `plants[f]` its planted joints.
+  void plan(const std::vector<WorldPose>& blended, const std::vector<FootPlant>& plants,
+            const std::vector<double>& lowered);
 
-  // Whether each foot had a pin on the last apply(), any / heel / toe.
-  bool pinned(int foot) const { return feet_[foot].heel_pinned || feet_[foot].toe_pinned; }
-  bool heel_pinned(int foot) const { return feet_[foot].heel_pinned; }
-  bool toe_pinned(int foot) const { return feet_[foot].toe_pinned; }
+  // Corrects the leg joints' local rotations of frame `frame`'s `pose`, whose
+  // world transforms before locking are `world`.
+  void apply(int frame, const WorldPose& world, Pose& pose, FootLockStats& stats) const;
+
+  const FootTarget& target(int frame, int foot) const { return targets_[foot][frame]; }
+
+  // Per frame, how far [m] below the motion's own the pelvis should be for
+  // each leg to reach its pins without peeling the heel early, given the
+  // motion of the last plan() was `lowered` already: smooth in time, a few
+  // centimetres at most. Lower the pelvis of the blended motion by it and
+  // plan again; the pins move a little with it, so repeat.
+  std::vector<double> pelvis_lowering(const std::vector<double>& lowered) const;
 
  private:
-  struct Correction {
-    core::Vec2 correction = core::Vec2::Zero();
-    Quat turn = Quat::Identity();
-    double lift = 0.0;
-  };
-  struct FootState {
-    bool heel_pinned = false, toe_pinned = false;
-    bool heel_peeled = false;                  // the heel left the floor in this contact
-    bool toe_lifted = false;                   // the toe left the floor, out of the leg's reach
-    core::Vec2 heel_pin = core::Vec2::Zero();  // [m, world floor]
-    core::Vec2 toe_pin = core::Vec2::Zero();
-    core::Vec2 toe_drawn = core::Vec2::Zero();       // [m, world floor] the toe as drawn on the last frame
-    core::Vec2 correction = core::Vec2::Zero();      // [m, world] added to the ankle
-    Quat turn = Quat::Identity();                    // [world] foot turn about the ankle, carried
-    Quat applied_turn = Quat::Identity();            // the turn drawn on this frame
-    double lift = 0.0;                               // [m] added to the ankle's height
-    Correction release;                              // the correction when the contact ended
-    int release_left = 0;                            // frames of fade-out left
-    std::optional<Vec3> blended_ankle, blended_toe;  // [m, world] on the last frame, before locking
-  };
-
-  void lock_leg(const LegRoles& leg, FootState& state, bool heel, bool toe, const WorldPose& world,
-                Pose& pose, FootLockStats& stats);
+  std::vector<FootTarget> plan_foot(const LegRoles& leg, int foot, const std::vector<WorldPose>& blended,
+                                    const std::vector<FootPlant>& plants, const std::vector<double>& lowered,
+                                    std::vector<double>& lowering) const;
+  void lock_leg(const LegRoles& leg, const FootTarget& target, const WorldPose& world, Pose& pose,
+                FootLockStats& stats) const;
 
   const Skeleton* skeleton_;
   JointRoles roles_;
-  int release_frames_;
-  double max_contact_step_;                       // [m/frame] horizontal
+  int max_gap_frames_;                            // gaps this short inside a contact are closed
+  double max_heel_step_;                          // [m/frame] on the floor
+  int lowering_spread_frames_;                    // half-width of a pelvis lowering's bump
   double ankle_floor_height_, toe_floor_height_;  // [m] planted heights in the sources
-  std::array<FootState, 2> feet_{};
+  std::array<std::vector<FootTarget>, 2> targets_;
+  std::vector<double> needed_lowering_;  // [m] per frame, before smoothing
 };
 
 }  // namespace eugene::mocap

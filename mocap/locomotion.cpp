@@ -12,6 +12,10 @@ namespace {
 // less than a hundredth of a degree, and fewer cycles are blended per frame.
 constexpr double kMinWeight = 1e-4;
 
+// Foot locking plans, lowers the pelvis where legs fall short and plans
+// again; the pins shift a little each time, so a few rounds settle it.
+constexpr int kLoweringPasses = 3;
+
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return x * x * (3.0 - 2.0 * x);
@@ -98,10 +102,9 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
       !reason.empty()) {
     return core::fail(core::ErrorCode::kBadInput, "trajectory: " + reason);
   }
-  if (!(settings.rest_speed > 0.0) || !(settings.weight_smoothing >= 0.0) || settings.release_frames < 0) {
-    return core::fail(
-        core::ErrorCode::kBadInput,
-        "locomotion settings: rest_speed must be > 0, weight_smoothing >= 0, release_frames >= 0");
+  if (!(settings.rest_speed > 0.0) || !(settings.weight_smoothing >= 0.0)) {
+    return core::fail(core::ErrorCode::kBadInput,
+                      "locomotion settings: rest_speed must be > 0, weight_smoothing >= 0");
   }
   auto queried = query_weights(trajectory, library, settings.weight_smoothing);
   if (!queried) return std::unexpected(queried.error());
@@ -140,16 +143,14 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
   const Quat above_rotation(above_pelvis.rotation());
   const Quat above_inverse = above_rotation.conjugate();
 
-  // The blended motion before locking, for its DESIGN §5 contacts (the
-  // result itself when nothing is locked).
-  Clip unlocked;
-  if (settings.foot_locking) unlocked = result.clip;
   BlendedSample blend;
   blend.resize(joints);
-  WorldPose world;
-  FootLocker locker(library, settings.release_frames, trajectory.fps);
   const std::vector<Quat>& standing = library.standing_rotations();
   double phase = settings.start_phase - std::floor(settings.start_phase);
+  // Planted joints by the blended cycles' contact vote, or standing still
+  // by the standing pose's contacts.
+  std::vector<FootPlant> plants(static_cast<std::size_t>(frames));
+  std::vector<double> walking(static_cast<std::size_t>(frames));  // 1 - the standing blend's share
 
   for (int f = 0; f < frames; ++f) {
     const TrajectorySample& s = trajectory.samples[f];
@@ -158,6 +159,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     blend_cycles(library, w, phase, blend);
 
     const double rest = 1.0 - smoothstep(s.v / settings.rest_speed);
+    walking[f] = 1.0 - rest;
     Pose& pose = result.clip.frames[f];
     for (int j = 0; j < joints; ++j) {
       pose.rotations[j] = rest > 0.0 ? nlerp(blend.rotations[j], standing[j], rest) : blend.rotations[j];
@@ -171,44 +173,26 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     // Pelvis on the trajectory, plus the in-cycle offsets from the mean path.
     const Vec3 offset = (1.0 - rest) * blend.pelvis_offset + rest * library.standing_pelvis_offset();
     const Quat heading = yaw(s.heading);
-    const Vec3 planar(settings.forward_surge ? offset.x() : 0.0, settings.sway_scale * offset.y(), 0.0);
+    const Vec3 planar(settings.forward_surge * offset.x(), settings.sway_scale * offset.y(), 0.0);
     const Vec3 pelvis_position = Vec3(s.position.x(), s.position.y(), offset.z()) + heading * planar;
     const Quat pelvis_rotation = heading * pose.rotations[roles.pelvis];
     pose.rotations[roles.pelvis] = (above_inverse * pelvis_rotation).normalized();
     pose.translations[roles.pelvis] = above_pelvis.inverse() * pelvis_position;
 
-    if (settings.foot_locking) unlocked.frames[f] = pose;
-    if (settings.foot_locking) {
-      world_pose(skeleton, pose, world);
-      FootPlant plant;
-      const bool standing_still = rest > 0.5;
-      // Standing still, a joint is planted when it is down in the standing
-      // pose: the trailing heel of a double support stays up.
-      const unsigned char standing_bits = library.standing_contacts();
-      const unsigned char heel_bit[2] = {kLeftHeel, kRightHeel};
-      const unsigned char toe_bit[2] = {kLeftToe, kRightToe};
-      for (int foot = 0; foot < 2; ++foot) {
-        plant.heel[foot] =
-            standing_still ? (standing_bits & heel_bit[foot]) != 0 : blend.contact_vote[2 * foot] >= 0.5;
-        plant.toe[foot] =
-            standing_still ? (standing_bits & toe_bit[foot]) != 0 : blend.contact_vote[2 * foot + 1] >= 0.5;
-        // A foot with neither joint down in the standing pose still rests on the floor.
-        if (standing_still && !plant.heel[foot] && !plant.toe[foot]) plant.toe[foot] = true;
-      }
-      locker.apply(plant, world, pose, report.foot_lock);
-      result.left_contact[f] = locker.pinned(0);
-      result.right_contact[f] = locker.pinned(1);
-      result.left_heel[f] = locker.heel_pinned(0);
-      result.left_toe[f] = locker.toe_pinned(0);
-      result.right_heel[f] = locker.heel_pinned(1);
-      result.right_toe[f] = locker.toe_pinned(1);
-    } else {
-      result.left_contact[f] = blend.contact_vote[0] >= 0.5 || blend.contact_vote[1] >= 0.5;
-      result.right_contact[f] = blend.contact_vote[2] >= 0.5 || blend.contact_vote[3] >= 0.5;
-      result.left_heel[f] = blend.contact_vote[0] >= 0.5;
-      result.left_toe[f] = blend.contact_vote[1] >= 0.5;
-      result.right_heel[f] = blend.contact_vote[2] >= 0.5;
-      result.right_toe[f] = blend.contact_vote[3] >= 0.5;
+    // Standing still, a joint is planted when it is down in the standing
+    // pose: the trailing heel of a double support stays up.
+    FootPlant& plant = plants[f];
+    const bool standing_still = rest > 0.5;
+    const unsigned char standing_bits = library.standing_contacts();
+    const unsigned char heel_bit[2] = {kLeftHeel, kRightHeel};
+    const unsigned char toe_bit[2] = {kLeftToe, kRightToe};
+    for (int foot = 0; foot < 2; ++foot) {
+      plant.heel[foot] =
+          standing_still ? (standing_bits & heel_bit[foot]) != 0 : blend.contact_vote[2 * foot] >= 0.5;
+      plant.toe[foot] =
+          standing_still ? (standing_bits & toe_bit[foot]) != 0 : blend.contact_vote[2 * foot + 1] >= 0.5;
+      // A foot with neither joint down in the standing pose still rests on the floor.
+      if (standing_still && !plant.heel[foot] && !plant.toe[foot]) plant.toe[foot] = true;
     }
     report.rest_frames += rest > 0.5 ? 1 : 0;
 
@@ -224,20 +208,77 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
       phase += speed * dt / stride;
       phase -= std::floor(phase);
     }
+  }
+  // The DESIGN §5 contacts of the blended motion (low and slow joints) are
+  // planted too, both frames of each pair, so that locking holds every foot
+  // joint the skate figure measures.
+  result.design_contacts = detect_contacts(result.clip, roles);
 
-    if (f > 0) {
-      const Pose& previous = result.clip.frames[f - 1];
-      for (int j = 0; j < joints; ++j) {
-        const double step = core::rotation_angle_between(previous.rotations[j], pose.rotations[j]);
-        if (step > report.max_joint_step_rad) {
-          report.max_joint_step_rad = step;
-          report.max_joint_step_frame = f;
-          report.max_joint_step_joint = j;
-        }
+  if (settings.foot_locking) {
+    const JointContacts& design = result.design_contacts;
+    const auto design_pair = [frames](const ContactFlags& flags, int f) {
+      return !flags.empty() && (flags[f] || (f + 1 < frames && flags[f + 1]));
+    };
+    for (int f = 0; f < frames; ++f) {
+      FootPlant& plant = plants[f];
+      plant.heel[0] = plant.heel[0] || design_pair(design.left_heel, f);
+      plant.toe[0] = plant.toe[0] || design_pair(design.left_toe, f);
+      plant.heel[1] = plant.heel[1] || design_pair(design.right_heel, f);
+      plant.toe[1] = plant.toe[1] || design_pair(design.right_toe, f);
+    }
+    std::vector<WorldPose> blended(static_cast<std::size_t>(frames));
+    for (int f = 0; f < frames; ++f) world_pose(skeleton, result.clip.frames[f], blended[f]);
+    FootLocker locker(library, trajectory.fps);
+    std::vector<double> lowered(static_cast<std::size_t>(frames), 0.0);  // [m] pelvis
+    for (int pass = 0; pass < kLoweringPasses; ++pass) {
+      locker.plan(blended, plants, lowered);
+      const std::vector<double> lowering = locker.pelvis_lowering(lowered);
+      bool changed = false;
+      for (int f = 0; f < frames; ++f) {
+        // Standing, the legs keep the standing pose's length.
+        const double more = walking[f] * (lowering[f] - lowered[f]);
+        if (more <= 1e-6) continue;
+        changed = true;
+        lowered[f] += more;
+        Vec3& pelvis = result.clip.frames[f].translations[roles.pelvis];
+        pelvis = above_pelvis.inverse() * (above_pelvis * pelvis - more * Vec3::UnitZ());
+        world_pose(skeleton, result.clip.frames[f], blended[f]);
+      }
+      if (!changed) break;
+    }
+    locker.plan(blended, plants, lowered);
+    for (int f = 0; f < frames; ++f) {
+      locker.apply(f, blended[f], result.clip.frames[f], report.foot_lock);
+      result.left_heel[f] = locker.target(f, 0).heel_pinned;
+      result.left_toe[f] = locker.target(f, 0).toe_pinned;
+      result.right_heel[f] = locker.target(f, 1).heel_pinned;
+      result.right_toe[f] = locker.target(f, 1).toe_pinned;
+    }
+  } else {
+    for (int f = 0; f < frames; ++f) {
+      result.left_heel[f] = plants[f].heel[0];
+      result.left_toe[f] = plants[f].toe[0];
+      result.right_heel[f] = plants[f].heel[1];
+      result.right_toe[f] = plants[f].toe[1];
+    }
+  }
+  for (int f = 0; f < frames; ++f) {
+    result.left_contact[f] = result.left_heel[f] || result.left_toe[f];
+    result.right_contact[f] = result.right_heel[f] || result.right_toe[f];
+  }
+
+  for (int f = 1; f < frames; ++f) {
+    const Pose& previous = result.clip.frames[f - 1];
+    const Pose& pose = result.clip.frames[f];
+    for (int j = 0; j < joints; ++j) {
+      const double step = core::rotation_angle_between(previous.rotations[j], pose.rotations[j]);
+      if (step > report.max_joint_step_rad) {
+        report.max_joint_step_rad = step;
+        report.max_joint_step_frame = f;
+        report.max_joint_step_joint = j;
       }
     }
   }
-  result.design_contacts = detect_contacts(settings.foot_locking ? unlocked : result.clip, roles);
   return result;
 }
 

@@ -24,9 +24,14 @@
 // to the standing pose.
 //
 // Root. The pelvis's floor position and yaw are put on the trajectory sample
-// of the same frame, plus the blended in-cycle lateral sway, height and yaw
-// oscillation relative to the cycle's mean path. Joints above the pelvis keep
-// the library's fixed values (MotionLibrary::pelvis_ancestors()).
+// of the same frame, plus the blended in-cycle sway, surge (both scaled),
+// height and yaw oscillation relative to the cycle's mean path. Joints above
+// the pelvis keep the library's fixed values (MotionLibrary::pelvis_ancestors()).
+//
+// Feet. Once the whole blended motion is made, foot locking (foot_lock.h)
+// plans every contact at once: the joints the contact vote plants, and those
+// the blend has low and slow by DESIGN §5 (both frames of each such pair),
+// so the skate figure measures joints that locking holds.
 
 #include <vector>
 
@@ -47,9 +52,14 @@ struct LocomotionSettings {
   // cm RMS in the Bandai Namco walks) is itself path error by the DESIGN §5
   // measure; 0.7 keeps most of the look within its 2 cm RMS budget.
   double sway_scale = 0.7;
-  bool forward_surge = false;  // add the in-cycle forward oscillation of the pelvis (path error)
+  // Scale of the blended forward oscillation of the pelvis (surge). Without
+  // it the pelvis keeps the trajectory's speed and planted feet slide back
+  // and forth by the surge (±4 cm in the project's library at 1.5 m/s), so
+  // pins lie farther from the hips and heels peel early; with all of it, the
+  // surge is path error (RMS up to 3.3 cm). 0.3 keeps the path within 2 cm
+  // RMS.
+  double forward_surge = 0.3;
   bool foot_locking = true;
-  int release_frames = 4;  // [frames] fade-out of a foot correction after its contact
   // Trajectory validation limits (mocap::validate).
   double max_speed = 3.0;      // [m/s]
   double max_turn_rate = 6.0;  // [rad/s]

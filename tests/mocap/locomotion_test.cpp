@@ -150,10 +150,16 @@ JointSkate per_joint_skate(const LocomotionResult& r, const JointRoles& roles) {
 }
 
 // The largest frame-to-frame move [mm/frame, 3-D] that foot locking adds to
-// an ankle or toe beyond the blended motion's own: where a pin, a lift or a
-// turn would make the foot jump.
+// an ankle or toe beyond the blended motion's own, where a pin, a lift or a
+// turn would make the foot jump. Frame pairs on which the joint is held on
+// its pin do not count: there locking takes the blend's own slide away.
 double largest_foot_step_added(const LocomotionResult& unlocked, const LocomotionResult& locked,
                                const JointRoles& roles) {
+  const std::pair<int, const std::vector<unsigned char>*> joints[] = {
+      {roles.left_leg.ankle, &locked.left_heel},
+      {roles.left_leg.toe, &locked.left_toe},
+      {roles.right_leg.ankle, &locked.right_heel},
+      {roles.right_leg.toe, &locked.right_toe}};
   std::vector<Vec3> a0, a1, b0, b1;
   double largest = 0.0;
   for (int f = 1; f < locked.clip.frame_count(); ++f) {
@@ -161,8 +167,8 @@ double largest_foot_step_added(const LocomotionResult& unlocked, const Locomotio
     joint_positions(unlocked.clip.skeleton, unlocked.clip.frames[f], a1);
     joint_positions(locked.clip.skeleton, locked.clip.frames[f - 1], b0);
     joint_positions(locked.clip.skeleton, locked.clip.frames[f], b1);
-    for (int joint : {roles.left_leg.ankle, roles.left_leg.toe, roles.right_leg.ankle, roles.right_leg.toe}) {
-      if (joint < 0) continue;
+    for (const auto& [joint, held] : joints) {
+      if (joint < 0 || ((*held)[f - 1] && (*held)[f])) continue;
       largest = std::max(largest, 1000.0 * ((b1[joint] - b0[joint]) - (a1[joint] - a0[joint])).norm());
     }
   }
@@ -228,31 +234,25 @@ TEST_P(Figures, MeetTheDesignQualityFigures) {
       r.min_play_rate, r.max_play_rate, r.rest_frames, r.foot_lock.reach_clamped,
       1000 * r.foot_lock.max_correction, lock_jump);
   // DESIGN §5 targets. Skate is measured twice: on the joints while pinned
-  // (the contacts the motion was built with, the report's figure) and on the
-  // DESIGN §5 contacts detected on the motion before locking, which also
-  // count a heel peeling off (up to 3 cm high, slow) while the toe carries
-  // the foot, and the last frames of a toe-off.
+  // (the contacts the motion was built with) and on the DESIGN §5 contacts
+  // detected on the motion before locking (low and slow joints), which also
+  // count a heel rolling up about the toe while still near the floor.
   EXPECT_LE(skate.mean_mm, 1.0);
   EXPECT_LE(skate.max_mm, 5.0);
+  EXPECT_LE(design_skate.mean_mm, 1.0);
+  EXPECT_LE(design_skate.max_mm, 5.0);
   EXPECT_LE(path_err.rms_cm, 2.0);
   EXPECT_LE(path_err.max_cm, 5.0);
   EXPECT_LE(path_err.max_heading_deg, 3.0);
   EXPECT_LE(cont.max_joint_step_rad, 3.0 * source_step);
   EXPECT_LE(height.max_abs_error_m, 0.015);
-  // Not met everywhere yet, held at today's level so it cannot get worse:
-  // the DESIGN-contact skate (targets 1 mean, 5 max mm/frame; the mean is
-  // met with the Bandai Namco library): a peeling heel turns about the
-  // pinned toe faster than the blended heel moved, and the project's
-  // library's toes leave the floor (out of the leg's reach) while the blend
-  // still has them low and slow.
-  EXPECT_LE(design_skate.mean_mm, 3.0);
-  EXPECT_LE(design_skate.max_mm, 10.5);
-  // Also not met: locking should add at most a few mm/frame to a foot joint's
-  // own motion. Today it adds up to 46: the release fade of a large
-  // correction, a heel peeling onto the soft-reach sphere, and (Bandai Namco,
-  // right foot) the flat-foot turn taking a toe-down blended foot to the
-  // floor at once.
-  EXPECT_LE(lock_jump, 46.0);
+  // Held at today's level so it cannot get worse: the most locking adds to
+  // a free foot joint's own motion in one frame. The largest (35 mm, Bandai
+  // Namco at 1.2 m/s) is the last frame, where the blend's own heel jumps back
+  // 32 mm and the locked toe stays down; elsewhere it is a heel catching up
+  // with its captured roll after rising gradually, or the correction of a
+  // contact going to the next one's across a short swing.
+  EXPECT_LE(lock_jump, 36.0);
 }
 
 const Scenario kPaths[] = {
