@@ -158,7 +158,15 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     result.phase[f] = phase;
     blend_cycles(library, w, phase, blend);
 
-    const double rest = 1.0 - smoothstep(s.v / settings.rest_speed);
+    // Below the slowest cadence the velocity space allows (min_play_rate ×
+    // the blended cycle's), steps shorten instead: the pose blends toward
+    // standing by the share that makes the remaining stride match the speed
+    // at that cadence. Below rest_speed it goes on to standing still.
+    const double stride = blended_stride(library, w);
+    const double period = blended_period(library, w);
+    const double slowest = library.velocity_space().settings().min_play_rate * stride / period;  // [m/s]
+    const double shortened = slowest > 0.0 ? std::clamp(1.0 - s.v / slowest, 0.0, 1.0) : 0.0;
+    const double rest = std::max(1.0 - smoothstep(s.v / settings.rest_speed), shortened);
     walking[f] = 1.0 - rest;
     Pose& pose = result.clip.frames[f];
     for (int j = 0; j < joints; ++j) {
@@ -196,16 +204,15 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     }
     report.rest_frames += rest > 0.5 ? 1 : 0;
 
-    // Distance matching: the planted foot moves back one stride per cycle.
-    const double stride = blended_stride(library, w);
+    // Distance matching: the planted foot moves back one (shortened) stride
+    // per cycle.
+    const double step_length = stride * (1.0 - rest);  // [m] per cycle
     const double speed = f + 1 < frames ? 0.5 * (s.v + trajectory.samples[f + 1].v) : s.v;
-    if (stride > 1e-6) {
-      if (rest < 0.5) {
-        const double rate = s.v / stride * blended_period(library, w);
-        report.min_play_rate = std::min(report.min_play_rate, rate);
-        report.max_play_rate = std::max(report.max_play_rate, rate);
-      }
-      phase += speed * dt / stride;
+    if (step_length > 1e-6 && rest < 0.5) {
+      const double rate = s.v / step_length * period;
+      report.min_play_rate = std::min(report.min_play_rate, rate);
+      report.max_play_rate = std::max(report.max_play_rate, rate);
+      phase += speed * dt / step_length;
       phase -= std::floor(phase);
     }
   }

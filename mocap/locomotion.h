@@ -11,17 +11,15 @@
 // blended cycle's own (v / stride · blended period) is the play rate; it is 1
 // inside the velocity-space hull and reported where the trajectory leaves it.
 //
-// Weights. The velocity-space weights of each frame are low-pass filtered
-// over time (a Gaussian, zero phase: the trajectory is known in advance), so
-// a change of triangle or a sharp change of (v, ω) blends over a fraction of
-// a second instead of popping.
-//
-// Rest. Below rest_speed the pose blends toward the library's standing pose
-// (a double-support frame), fully at v = 0, and both feet are planted once it
-// dominates. Distance matching stops the phase when v = 0, so a stop freezes
-// the step where it is and the standing blend sets the swing foot down; a
-// start from rest begins at phase 0 (left heel strike, double support), next
-// to the standing pose.
+// Slow and rest. The play rate does not go below the velocity space's
+// min_play_rate: slower than that (starting and stopping), the pose blends
+// toward the library's standing pose (a double-support frame) by the share
+// that shortens the stride to the speed, and distance matching uses the
+// shortened stride. Below rest_speed the blend goes on to standing, fully at
+// v = 0. Once standing dominates, both feet are planted and the phase holds:
+// a stop freezes the step where it is and the standing blend sets the swing
+// foot down; a start from rest begins at phase 0 (left heel strike, double
+// support), next to the standing pose.
 //
 // Root. The pelvis's floor position and yaw are put on the trajectory sample
 // of the same frame, plus the blended in-cycle sway, surge (both scaled),

@@ -246,6 +246,11 @@ TEST_P(Figures, MeetTheDesignQualityFigures) {
   EXPECT_LE(path_err.max_heading_deg, 3.0);
   EXPECT_LE(cont.max_joint_step_rad, 3.0 * source_step);
   EXPECT_LE(height.max_abs_error_m, 0.015);
+  // The cadence stays within the velocity space's play-rate bounds, also
+  // starting and stopping (the stride shortens instead).
+  const VelocitySpaceSettings& bounds = library.velocity_space().settings();
+  EXPECT_GE(r.min_play_rate, bounds.min_play_rate - 1e-9);
+  EXPECT_LE(r.max_play_rate, bounds.max_play_rate + 1e-9);
   // Held at today's level so it cannot get worse: the most locking adds to
   // a free foot joint's own motion in one frame. The largest (35 mm, Bandai
   // Namco at 1.2 m/s) is the last frame, where the blend's own heel jumps back
