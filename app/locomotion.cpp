@@ -1,7 +1,11 @@
 // eugene locomotion: the locomotion controller on its own, following a path
 // specification instead of a planned trajectory.
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +30,14 @@ core::Result<int> run_locomotion(const Argv& argv) {
     return core::fail(
         core::ErrorCode::kUsage,
         "usage: eugene locomotion --library DIR --path SPEC [--fps N] -o OUT.bvh [--report FILE.json]");
+  }
+  // The clip is BVH whatever the name: a .glb name would get BVH text.
+  std::string extension = std::filesystem::path(*output).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".bvh") {
+    return core::fail(core::ErrorCode::kUsage,
+                      "-o " + *output + ": eugene locomotion writes BVH, name it *.bvh");
   }
   double fps = 30.0;
   if (const auto text = args->value("--fps")) {
