@@ -31,7 +31,8 @@ core::Result<Cast> load_cast(const scenes::Scene& scene, const mocap::MotionLibr
     if (!reach) return std::unexpected(reach.error());
     member.reach = *reach;
     for (auto side : {retarget::ArmSide::kLeft, retarget::ArmSide::kRight}) {
-      auto arm = retarget::make_skeleton_arm(library->skeleton(), library->roles(), side);
+      auto arm = retarget::make_skeleton_arm(library->skeleton(), library->roles(), side, {},
+                                             &standing->clip.frames.front());
       if (!arm) return std::unexpected(arm.error());
       (side == retarget::ArmSide::kLeft ? member.left_arm : member.right_arm) = std::move(*arm);
     }

@@ -164,8 +164,10 @@ struct Constraints {
 void add_joint(Constraints& out, const SwingTwistLimit& limit, const Sinusoid& cone, const Quat& q0,
                const Quat& q1) {
   if (limit.cone_half_angle < kPi) out.add(cone);
-  out.add(twist_constraint(q0, q1, limit.bone_axis, limit.twist_min, 1.0));
-  out.add(twist_constraint(q0, q1, limit.bone_axis, limit.twist_max, -1.0));
+  const Quat r0 = q0 * limit.reference, r1 = q1 * limit.reference;
+  const Vec3 axis = limit.reference.conjugate() * limit.bone_axis;
+  out.add(twist_constraint(r0, r1, axis, limit.twist_min, 1.0));
+  out.add(twist_constraint(r0, r1, axis, limit.twist_max, -1.0));
 }
 
 Constraints constraints(const ArmChain& chain, const Setup& s) {
@@ -272,7 +274,7 @@ double swing_angle(const Quat& q, const SwingTwistLimit& limit) {
 
 bool within_limit(const Quat& q, const SwingTwistLimit& limit, double tolerance) {
   if (swing_angle(q, limit) > limit.cone_half_angle + tolerance) return false;
-  const double twist = twist_angle(q, limit.bone_axis);
+  const double twist = twist_angle(q * limit.reference, limit.reference.conjugate() * limit.bone_axis);
   return twist >= limit.twist_min - tolerance && twist <= limit.twist_max + tolerance;
 }
 
@@ -322,6 +324,7 @@ std::string ArmChain::validate() const {
   }
   for (const SwingTwistLimit* l : {&shoulder_limit, &wrist_limit}) {
     if (!(l->cone_half_angle > 0.0 && l->cone_half_angle <= kPi)) return "cone half angle must be in (0, pi]";
+    if (!(std::abs(l->reference.norm() - 1.0) < 1e-9)) return "twist reference must be a unit quaternion";
     if (!(l->twist_min <= l->twist_max && l->twist_min > -kPi && l->twist_max < kPi)) {
       return "twist range must be ordered and inside (-pi, pi)";
     }
@@ -409,7 +412,10 @@ Quat random_within(const SwingTwistLimit& limit, core::Rng& rng) {
   const Vec3 p = limit.cone_axis.unitOrthogonal(), q = limit.cone_axis.cross(p);
   const Vec3 bone = cos_swing * limit.cone_axis + sin_swing * (std::cos(azimuth) * p + std::sin(azimuth) * q);
   const double twist = rng.uniform(limit.twist_min, limit.twist_max);
-  return Quat::FromTwoVectors(limit.bone_axis, bone) * Quat(Eigen::AngleAxisd(twist, limit.bone_axis));
+  // q · reference = swing · twist about the reference frame's bone axis.
+  const Vec3 axis = limit.reference.conjugate() * limit.bone_axis;
+  return Quat::FromTwoVectors(axis, bone) * Quat(Eigen::AngleAxisd(twist, axis)) *
+         limit.reference.conjugate();
 }
 
 }  // namespace

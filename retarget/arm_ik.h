@@ -55,6 +55,10 @@ struct SwingTwistLimit {
   double cone_half_angle = core::kPi;  // [rad] in (0, π]
   double twist_min = -core::kPi / 2;   // [rad] in (-π, π)
   double twist_max = core::kPi / 2;    // [rad] ≥ twist_min, in (-π, π)
+  // The frame twist is measured from (joint's local frame): the twist of q
+  // is that of q · reference about reference⁻¹ · bone_axis, so the same
+  // anatomical limits hold whatever pose a skeleton's rest is in.
+  Quat reference = Quat::Identity();
 };
 
 // Twist angle [rad, (-π, π]] of q about axis (unit) in the swing–twist sense.

@@ -30,7 +30,8 @@ Vec3 hand_offset(const mocap::Skeleton& skeleton, int wrist) {
 }  // namespace
 
 core::Result<SkeletonArm> make_skeleton_arm(const mocap::Skeleton& skeleton, const mocap::JointRoles& roles,
-                                            ArmSide side, const ArmLimits& limits) {
+                                            ArmSide side, const ArmLimits& limits,
+                                            const mocap::Pose* anatomical_pose) {
   const bool left = side == ArmSide::kLeft;
   const mocap::ArmRoles& r = left ? roles.left_arm : roles.right_arm;
   const mocap::ArmRoles& other = left ? roles.right_arm : roles.left_arm;
@@ -54,18 +55,24 @@ core::Result<SkeletonArm> make_skeleton_arm(const mocap::Skeleton& skeleton, con
   arm.elbow = r.elbow;
   arm.wrist = r.wrist;
 
-  // Character basis at rest, where every joint frame is parallel to the world.
-  std::vector<Vec3> rest;
-  mocap::joint_positions(skeleton, mocap::rest_pose(skeleton), rest);
-  const Vec3 up = (rest[valid(roles.neck) ? roles.neck : roles.head] - rest[roles.pelvis]).normalized();
-  Vec3 to_left = left ? rest[r.shoulder] - rest[other.shoulder] : rest[other.shoulder] - rest[r.shoulder];
+  // The character's basis in the anatomical pose (the rest pose unless one
+  // is given), and each arm joint's world rotation there: directions of the
+  // body are expressed in the joint frames they are used in.
+  const mocap::Pose pose = anatomical_pose ? *anatomical_pose : mocap::rest_pose(skeleton);
+  std::vector<Transform> world;
+  mocap::forward_kinematics(skeleton, pose, world);
+  const auto at = [&](int j) -> Vec3 { return world[j].translation(); };
+  const Vec3 up = (at(valid(roles.neck) ? roles.neck : roles.head) - at(roles.pelvis)).normalized();
+  Vec3 to_left = left ? at(r.shoulder) - at(other.shoulder) : at(other.shoulder) - at(r.shoulder);
   to_left -= to_left.dot(up) * up;
   if (!up.allFinite() || to_left.norm() < 1e-6) {
-    return core::bad_input("", 0, name + ": rest pose gives no body up or left direction");
+    return core::bad_input("", 0, name + ": the anatomical pose gives no body up or left direction");
   }
   to_left.normalize();
   const Vec3 forward = to_left.cross(up);
   const Vec3 lateral = left ? to_left : Vec3(-to_left);
+  const core::Mat3 in_chain = world[arm.parent].linear().transpose();     // world → chain frame
+  const core::Mat3 in_shoulder = world[r.shoulder].linear().transpose();  // world → shoulder frame
 
   ArmChain& c = arm.chain;
   c.shoulder = skeleton.joints[r.shoulder].offset;
@@ -78,13 +85,18 @@ core::Result<SkeletonArm> make_skeleton_arm(const mocap::Skeleton& skeleton, con
   const Vec3 upper_dir = c.upper_arm.normalized();
   const Vec3 fore_dir = c.forearm.normalized();
 
-  Vec3 hinge = upper_dir.cross(forward);
-  if (hinge.norm() < 1e-3) hinge = upper_dir.cross(-up);  // upper arm along forward at rest
-  hinge.normalize();
-  const Vec3 bend = upper_dir.cross(fore_dir);
-  if (std::asin(std::min(1.0, bend.norm())) > core::deg_to_rad(10.0) && bend.dot(hinge) > 0.0) {
-    hinge = bend.normalized();
+  // The hinge, in the shoulder's frame: the upper arm × body forward in the
+  // anatomical pose, or the plane of its elbow bend when that is bent.
+  const Vec3 upper_world = world[r.shoulder].linear() * upper_dir;
+  const Vec3 fore_world = world[r.elbow].linear() * fore_dir;
+  Vec3 hinge_world = upper_world.cross(forward);
+  if (hinge_world.norm() < 1e-3) hinge_world = upper_world.cross(-up);  // upper arm along forward
+  hinge_world.normalize();
+  const Vec3 bend = upper_world.cross(fore_world);
+  if (std::asin(std::min(1.0, bend.norm())) > core::deg_to_rad(10.0) && bend.dot(hinge_world) > 0.0) {
+    hinge_world = bend.normalized();
   }
+  const Vec3 hinge = (in_shoulder * hinge_world).normalized();
   c.elbow_axis = hinge;
   const double straight = elbow_straight_angle(c);
   c.elbow_min = straight + limits.elbow_flexion_min;
@@ -95,8 +107,22 @@ core::Result<SkeletonArm> make_skeleton_arm(const mocap::Skeleton& skeleton, con
   // from it when tan α = sin e / sin d.
   const double alpha = std::atan2(std::sin(limits.shoulder_extension), std::sin(limits.shoulder_adduction));
   c.shoulder_limit.bone_axis = upper_dir;
-  c.shoulder_limit.cone_axis = (std::cos(alpha) * forward + std::sin(alpha) * lateral).normalized();
+  c.shoulder_limit.cone_axis =
+      (in_chain * (std::cos(alpha) * forward + std::sin(alpha) * lateral)).normalized();
   c.shoulder_limit.cone_half_angle = std::acos(-std::sin(limits.shoulder_extension) * std::cos(alpha));
+  // Twist is measured from the T-pose (upper arm lateral, hinge = lateral ×
+  // forward, in the chain frame), whatever the rest: the reference takes the
+  // T-pose frame to the shoulder's rest frame of upper arm and hinge.
+  const auto frame_of = [](const Vec3& bone, const Vec3& hinge_axis) {
+    core::Mat3 m;
+    m << bone, hinge_axis, bone.cross(hinge_axis);
+    return m;
+  };
+  const Vec3 t_bone = (in_chain * lateral).normalized();
+  const Vec3 t_hinge = (in_chain * lateral.cross(forward)).normalized();
+  const Vec3 rest_hinge = (hinge - hinge.dot(upper_dir) * upper_dir).normalized();
+  c.shoulder_limit.reference =
+      Quat(core::Mat3(frame_of(upper_dir, rest_hinge) * frame_of(t_bone, t_hinge).transpose())).normalized();
   c.shoulder_limit.twist_min = left ? limits.shoulder_twist_min : -limits.shoulder_twist_max;
   c.shoulder_limit.twist_max = left ? limits.shoulder_twist_max : -limits.shoulder_twist_min;
   const Vec3 hand_dir = c.hand.norm() > 1e-6 ? Vec3(c.hand.normalized()) : fore_dir;
@@ -105,8 +131,8 @@ core::Result<SkeletonArm> make_skeleton_arm(const mocap::Skeleton& skeleton, con
   c.wrist_limit.cone_half_angle = limits.wrist_cone_half_angle;
   c.wrist_limit.twist_min = left ? limits.wrist_twist_min : -limits.wrist_twist_max;
   c.wrist_limit.twist_max = left ? limits.wrist_twist_max : -limits.wrist_twist_min;
-  c.swivel_reference = -up;
-  c.swivel_fallback = -forward;
+  c.swivel_reference = in_chain * -up;
+  c.swivel_fallback = in_chain * -forward;
   if (std::string reason = c.validate(); !reason.empty()) {
     return core::bad_input("", 0, name + ": " + reason);
   }

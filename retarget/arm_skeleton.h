@@ -2,17 +2,18 @@
 // The 7-DOF arm chain of a skeleton's left or right arm, and the way back
 // from an IK solution to that skeleton's local joint rotations.
 //
-// Geometry comes from the rest pose (identity local rotations, so at rest
-// every joint frame is parallel to the world): bone vectors are the rest
-// offsets, the hand frame origin is the wrist's End Site (else the mean of its
-// children's offsets, else the wrist itself). The chain frame is the frame of
-// the shoulder's parent joint (the clavicle, or the chest when there is none).
+// Bone vectors are the rest offsets; the hand frame origin is the wrist's End
+// Site (else the mean of its children's offsets, else the wrist itself). The
+// chain frame is the frame of the shoulder's parent joint (the clavicle, or
+// the chest when there is none). Body directions (up, left, forward) and the
+// joints' orientations come from an anatomical pose, the rest pose unless
+// another is given.
 //
 // Elbow: a captured elbow has 3 rotation channels, but it is driven as a
 // hinge. Its axis is the documented choice hinge = normalize(upper arm ×
-// body forward) at rest (forearm flexes forward from a T-pose, and forward
-// from arms hanging down); when the rest elbow is already bent by more than
-// 10° the plane of that bend defines it instead (axis = upper × forearm).
+// body forward) in the anatomical pose (forearm flexes forward from a T-pose,
+// and forward from arms hanging down); when that pose's elbow is already bent
+// by more than 10° the plane of that bend defines it instead.
 // Whatever twist a clip had in the elbow is carried by the 3-DOF wrist.
 
 #include "core/error.h"
@@ -58,10 +59,16 @@ struct SkeletonArm {
   int shoulder = -1, elbow = -1, wrist = -1;
 };
 
-// The arm chain of `side`. Fails with kBadInput when the roles do not form a
-// direct shoulder → elbow → wrist chain or the rest geometry is degenerate.
+// The arm chain of `side`. Its limits, hinge and swivel reference are laid
+// out on the body as it stands in `anatomical_pose` (upright, arms down or
+// out; the rest pose when null): captured skeletons often rest in poses no
+// person takes (Bandai Namco's lies along one axis, arms along the spine) and
+// reach a standing pose through large clavicle rotations. Fails with
+// kBadInput when the roles do not form a direct shoulder → elbow → wrist
+// chain or the geometry is degenerate.
 core::Result<SkeletonArm> make_skeleton_arm(const mocap::Skeleton& skeleton, const mocap::JointRoles& roles,
-                                            ArmSide side, const ArmLimits& limits = {});
+                                            ArmSide side, const ArmLimits& limits = {},
+                                            const mocap::Pose* anatomical_pose = nullptr);
 
 // World transform of the chain frame for a pose [world].
 Transform chain_frame(const SkeletonArm& arm, const mocap::Skeleton& skeleton, const mocap::Pose& pose);

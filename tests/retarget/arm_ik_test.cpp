@@ -6,8 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
+#include "mocap/bvh.h"
+#include "mocap/locomotion.h"
+#include "mocap/motion_library.h"
 #include "mocap/roles.h"
 #include "retarget/arm_skeleton.h"
+#include "tests/support/test_paths.h"
 #include "tools/gaitgen/mannequin.h"
 
 namespace eugene::retarget {
@@ -31,6 +35,9 @@ Quat random_rotation(core::Rng& rng) {
 struct Mannequin {
   mocap::Skeleton skeleton;
   SkeletonArm left, right;
+  // Laid out on the project's library's standing pose instead of the rest
+  // (limits with a twist reference and turned cones).
+  SkeletonArm standing_left, standing_right;
 };
 
 const Mannequin& mannequin() {
@@ -45,6 +52,16 @@ const Mannequin& mannequin() {
     EXPECT_TRUE(right.has_value()) << (right ? "" : right.error().what());
     out.left = *left;
     out.right = *right;
+    const auto library = mocap::MotionLibrary::load(testing::source_dir() / "assets" / "motion");
+    EXPECT_TRUE(library.has_value()) << (library ? "" : library.error().what());
+    mocap::Trajectory still;
+    still.fps = 30.0;
+    still.samples.resize(2);
+    const auto standing = mocap::animate_locomotion(still, *library);
+    EXPECT_TRUE(standing.has_value());
+    const mocap::Pose* pose = &standing->clip.frames.front();
+    out.standing_left = *make_skeleton_arm(library->skeleton(), library->roles(), ArmSide::kLeft, {}, pose);
+    out.standing_right = *make_skeleton_arm(library->skeleton(), library->roles(), ArmSide::kRight, {}, pose);
     return out;
   }();
   return m;
@@ -114,7 +131,8 @@ TEST(ArmIk, ReachesEveryReachableTargetExactlyWithinLimits) {
   double worst_position = 0.0, worst_angle = 0.0;
   constexpr int kTargets = 100000;
   for (int i = 0; i < kTargets; ++i) {
-    const ArmChain& chain = (i % 2 == 0 ? m.left : m.right).chain;
+    const SkeletonArm* arms[] = {&m.left, &m.right, &m.standing_left, &m.standing_right};
+    const ArmChain& chain = arms[i % 4]->chain;
     const Target t = random_target(chain, rng);
     const double preferred = rng.uniform(-kPi, kPi);
     const ArmIkSolution s = solve_arm_ik(chain, t.hand, preferred);
@@ -144,10 +162,10 @@ TEST(ArmIk, ReachesEveryReachableTargetExactlyWithinLimits) {
 // The analytic feasible set agrees with a dense scan judged by the joint
 // angles themselves, and the solver picks its point nearest the preferred angle.
 TEST(ArmIk, FeasibleSwivelSetMatchesADenseScanOfTheJointLimits) {
-  const ArmChain& chain = mannequin().left.chain;
   core::Rng rng(5);
   constexpr int kScan = 3600;
   for (int i = 0; i < 300; ++i) {
+    const ArmChain& chain = (i % 2 == 0 ? mannequin().left : mannequin().standing_right).chain;
     const Target t = random_target(chain, rng);
     const SwivelRange range = feasible_swivel(chain, t.hand);
     ASSERT_EQ(range.status, ArmIkStatus::kOk);
@@ -365,6 +383,36 @@ TEST(ArmIk, CapturedSkeletonWithBentRestElbowDrivesTheElbowAsAHinge) {
     EXPECT_NEAR((arm->chain.hand - Vec3(0.03, (side == ArmSide::kLeft ? 1 : -1) * 0.02, -0.06)).norm(), 0.0,
                 1e-12);
     round_trip(s, *arm, 9);
+  }
+}
+
+// Bandai Namco's skeleton rests lying along one axis with one arm along the
+// spine and the other the opposite way, and stands through clavicle
+// rotations of about 110°. Laid out on the library's standing pose, the
+// anatomical limits hold its captured arms nearly everywhere, both sides
+// alike (on its rest pose, half the frames of one arm fell outside).
+TEST(ArmIk, CapturedArmsOfASkeletonRestingInNoHumanPoseKeepTheLimitsOnItsStandingPose) {
+  EUGENE_REQUIRE_SHARED();
+  const auto folder = testing::shared_dir() / "mocap" / "bandai-namco-2";
+  const auto library = mocap::MotionLibrary::load(folder);
+  ASSERT_TRUE(library) << library.error().what();
+  mocap::Trajectory still;
+  still.fps = 30.0;
+  still.samples.resize(2);
+  const auto standing = mocap::animate_locomotion(still, *library);
+  ASSERT_TRUE(standing) << standing.error().what();
+  const auto bvh = mocap::read_bvh(folder / "dataset-2_walk_active_001.bvh");
+  ASSERT_TRUE(bvh) << bvh.error().what();
+  for (ArmSide side : {ArmSide::kLeft, ArmSide::kRight}) {
+    const auto arm =
+        make_skeleton_arm(library->skeleton(), library->roles(), side, {}, &standing->clip.frames.front());
+    ASSERT_TRUE(arm) << arm.error().what();
+    int within = 0;
+    for (const mocap::Pose& pose : bvh->clip.frames) {
+      within += within_limit(pose.rotations[arm->shoulder], arm->chain.shoulder_limit) &&
+                within_limit(pose.rotations[arm->wrist], arm->chain.wrist_limit);
+    }
+    EXPECT_GE(within, 0.93 * bvh->clip.frame_count()) << (side == ArmSide::kLeft ? "left" : "right");
   }
 }
 
