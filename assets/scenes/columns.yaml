@@ -57,9 +57,10 @@ object:
   goal: {position: [5.1, 0, 1.0]}
   constraints: [keep_horizontal]
   grasps:
-    # One hand each on the plate's near edge, palm toward it, fingers forward.
-    - {actor: eugene, hand: right, frame: {position: [0.0, 0.53, 0], rpy: [90, 0, 0]}}
-    - {actor: cousin, hand: left, frame: {position: [0.0, -0.53, 0], rpy: [-90, 0, 0]}}
+    # One hand each on the plate's near edge, palm down on it, fingers forward
+    # (palm toward the plate would turn the forearm beyond its limits).
+    - {actor: eugene, hand: right, frame: {position: [0.0, 0.53, 0], rpy: [180, 0, 0]}}
+    - {actor: cousin, hand: left, frame: {position: [0.0, -0.53, 0], rpy: [180, 0, 0]}}
 
 planning:
   stop_after: 100

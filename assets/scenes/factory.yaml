@@ -64,8 +64,9 @@ object:
   start: {position: [-5.3, 0, 1.0]}
   goal: {position: [5.9, 0, 1.0]}
   grasps:
-    - {actor: worker_left, hand: right, frame: {position: [0.0, 0.58, 0], rpy: [90, 0, 0]}}
-    - {actor: worker_right, hand: left, frame: {position: [0.0, -0.58, 0], rpy: [-90, 0, 0]}}
+    # One hand each on the slab's near edge, palm down on it, fingers forward.
+    - {actor: worker_left, hand: right, frame: {position: [0.0, 0.58, 0], rpy: [180, 0, 0]}}
+    - {actor: worker_right, hand: left, frame: {position: [0.0, -0.58, 0], rpy: [180, 0, 0]}}
 
 planning:
   stop_after: 100
