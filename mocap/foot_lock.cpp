@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -49,10 +48,10 @@ Vec3 pelvis_forward(const WorldPose& world, const JointRoles& roles) {
 }
 
 // How far `hip` must come down for `target` to be within `radius` of it
-// (all [m, world]); infinite when no height reaches it.
+// (all [m, world]); 0 when no height reaches it (coming down cannot help).
 double lowering_to_reach(const Vec3& hip, const Vec3& target, double radius) {
   const double across2 = (target - hip).head<2>().squaredNorm();
-  if (across2 >= radius * radius) return std::numeric_limits<double>::infinity();
+  if (across2 >= radius * radius) return 0.0;
   return std::max(0.0, hip.z() - target.z() - std::sqrt(radius * radius - across2));
 }
 
@@ -131,7 +130,8 @@ struct FootPlanner {
   const JointRoles& roles;
   const std::vector<WorldPose>& blended;  // before locking, pelvis lowered by `lowered`
   const std::vector<double>& lowered;     // [m] per frame
-  double ankle_floor, toe_floor;          // [m] planted heights
+  double ankle_floor, toe_floor;          // [m] planted heights in the sources
+  double design_floor;                    // [m] the blend's planted ankle height by DESIGN §5
   double max_heel_step;                   // [m/frame] of a rolling heel near the floor
 
   // One contact's pins [m, world] and its foot direction on the floor.
@@ -287,7 +287,8 @@ struct FootPlanner {
           // if the leg reaches, a little beyond the soft reach if need be
           // (the pelvis comes down for it on the next plan); higher up, it
           // catches up with the captured roll over a few frames.
-          const bool low = ankle(f).z() + lowered[f] - ankle_floor < ContactThresholds{}.height;
+          const bool low =
+              ankle(f).z() + lowered[f] - std::min(ankle_floor, design_floor) < ContactThresholds{}.height;
           target =
               rolled_toward(targets[f - 1].ankle, pins.toe, low ? max_heel_step : kCatchUp * max_heel_step,
                             hip, soft + kRollingSlack * (reach - soft), target);
@@ -364,12 +365,13 @@ FootLocker::FootLocker(const MotionLibrary& library, double fps)
 
 void FootLocker::plan(const std::vector<WorldPose>& blended, const std::vector<FootPlant>& plants,
                       const std::vector<double>& lowered) {
+  lowered_ = lowered;
   needed_lowering_.assign(blended.size(), 0.0);
   targets_[0] = plan_foot(roles_.left_leg, 0, blended, plants, lowered, needed_lowering_);
   targets_[1] = plan_foot(roles_.right_leg, 1, blended, plants, lowered, needed_lowering_);
 }
 
-std::vector<double> FootLocker::pelvis_lowering(const std::vector<double>& lowered) const {
+std::vector<double> FootLocker::pelvis_lowering() const {
   // Each frame's need is spread over a smooth bump around it, the largest
   // bump covering a frame deciding, so the pelvis goes down and up smoothly.
   const int frames = static_cast<int>(needed_lowering_.size());
@@ -383,7 +385,7 @@ std::vector<double> FootLocker::pelvis_lowering(const std::vector<double>& lower
     }
   }
   std::vector<double> total(more.size());
-  for (int f = 0; f < frames; ++f) total[f] = std::min(kMaxLowering, lowered[f] + more[f]);
+  for (int f = 0; f < frames; ++f) total[f] = std::min(kMaxLowering, lowered_[f] + more[f]);
   return total;
 }
 
@@ -399,12 +401,17 @@ std::vector<FootTarget> FootLocker::plan_foot(const LegRoles& leg, int foot,
     toe[f] = leg.toe >= 0 && plants[f].toe[foot];
   }
   close_gaps(heel, toe, max_gap_frames_);
+  // The blend's ankle heights before lowering, which the DESIGN §5 contacts
+  // are measured on.
+  std::vector<double> heights(frames);
+  for (std::size_t f = 0; f < frames; ++f) heights[f] = blended[f].positions[leg.ankle].z() + lowered[f];
   const FootPlanner planner{.leg = leg,
                             .roles = roles_,
                             .blended = blended,
                             .lowered = lowered,
                             .ankle_floor = ankle_floor_height_,
                             .toe_floor = toe_floor_height_,
+                            .design_floor = planted_height(std::move(heights)),
                             .max_heel_step = max_heel_step_};
   return planner.plan(heel, toe, lowering);
 }
@@ -431,8 +438,9 @@ void FootLocker::lock_leg(const LegRoles& leg, const FootTarget& planned, const 
   // Soft reach: near full extension a target behind the hip is drawn in
   // smoothly instead of clamped, so the knee keeps a little bend rather than
   // the leg locking straight and snapping bent. Pinned targets behind the hip
-  // are within it by construction; ahead of the hip (a heel strike on a
-  // straight leg) the leg may straighten.
+  // are within it by construction, but for a rolling heel, allowed 0.3 of the
+  // way to the full reach, which this draws in by a millimetre or so; ahead
+  // of the hip (a heel strike on a straight leg) the leg may straighten.
   const double wanted = (target - hip).norm();
   if (wanted > soft && reach > soft && (target - hip).dot(forward) < 0.0) {
     const double eased = soft + (reach - soft) * (1.0 - std::exp(-(wanted - soft) / (reach - soft)));

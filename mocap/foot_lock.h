@@ -76,7 +76,8 @@ struct FootTarget {
 
 class FootLocker {
  public:
-  // `fps` [frames/s] of the motion, for the longest gap closed in a contact.
+  // `fps` [frames/s] of the motion: the longest gap closed in a contact, the
+  // heel's rolling speed per frame and the width of a pelvis lowering.
   FootLocker(const MotionLibrary& library, double fps);
 
   // Plans both feet over the motion: `blended[f]` the world pose of frame f
@@ -91,12 +92,12 @@ class FootLocker {
 
   const FootTarget& target(int frame, int foot) const { return targets_[foot][frame]; }
 
-  // Per frame, how far [m] below the motion's own the pelvis should be for
-  // each leg to reach its pins without peeling the heel early, given the
-  // motion of the last plan() was `lowered` already: smooth in time, a few
-  // centimetres at most. Lower the pelvis of the blended motion by it and
-  // plan again; the pins move a little with it, so repeat.
-  std::vector<double> pelvis_lowering(const std::vector<double>& lowered) const;
+  // Per frame, how far [m] below the blend's own the pelvis should be for
+  // each leg to reach its pins without peeling the heel early, counting the
+  // lowering the last plan() was given: smooth in time, a few centimetres at
+  // most. Lower the pelvis of the blended motion to it and plan again; the
+  // pins move a little with it, so repeat.
+  std::vector<double> pelvis_lowering() const;
 
  private:
   std::vector<FootTarget> plan_foot(const LegRoles& leg, int foot, const std::vector<WorldPose>& blended,
@@ -112,7 +113,8 @@ class FootLocker {
   int lowering_spread_frames_;                    // half-width of a pelvis lowering's bump
   double ankle_floor_height_, toe_floor_height_;  // [m] planted heights in the sources
   std::array<std::vector<FootTarget>, 2> targets_;
-  std::vector<double> needed_lowering_;  // [m] per frame, before smoothing
+  std::vector<double> lowered_;          // [m] per frame, the last plan's pelvis lowering
+  std::vector<double> needed_lowering_;  // [m] per frame, more of it, before smoothing
 };
 
 }  // namespace eugene::mocap

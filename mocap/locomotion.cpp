@@ -166,7 +166,8 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     const double period = blended_period(library, w);
     const double slowest = library.velocity_space().settings().min_play_rate * stride / period;  // [m/s]
     const double shortened = slowest > 0.0 ? std::clamp(1.0 - s.v / slowest, 0.0, 1.0) : 0.0;
-    const double rest = std::max(1.0 - smoothstep(s.v / settings.rest_speed), shortened);
+    const double standing_share = 1.0 - smoothstep(s.v / settings.rest_speed);
+    const double rest = std::max(standing_share, shortened);
     walking[f] = 1.0 - rest;
     Pose& pose = result.clip.frames[f];
     for (int j = 0; j < joints; ++j) {
@@ -190,7 +191,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     // Standing still, a joint is planted when it is down in the standing
     // pose: the trailing heel of a double support stays up.
     FootPlant& plant = plants[f];
-    const bool standing_still = rest > 0.5;
+    const bool standing_still = standing_share > 0.5;
     const unsigned char standing_bits = library.standing_contacts();
     const unsigned char heel_bit[2] = {kLeftHeel, kRightHeel};
     const unsigned char toe_bit[2] = {kLeftToe, kRightToe};
@@ -202,13 +203,13 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
       // A foot with neither joint down in the standing pose still rests on the floor.
       if (standing_still && !plant.heel[foot] && !plant.toe[foot]) plant.toe[foot] = true;
     }
-    report.rest_frames += rest > 0.5 ? 1 : 0;
+    report.rest_frames += standing_still ? 1 : 0;
 
     // Distance matching: the planted foot moves back one (shortened) stride
     // per cycle.
     const double step_length = stride * (1.0 - rest);  // [m] per cycle
     const double speed = f + 1 < frames ? 0.5 * (s.v + trajectory.samples[f + 1].v) : s.v;
-    if (step_length > 1e-6 && rest < 0.5) {
+    if (step_length > 1e-6 && !standing_still) {
       const double rate = s.v / step_length * period;
       report.min_play_rate = std::min(report.min_play_rate, rate);
       report.max_play_rate = std::max(report.max_play_rate, rate);
@@ -239,7 +240,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     std::vector<double> lowered(static_cast<std::size_t>(frames), 0.0);  // [m] pelvis
     for (int pass = 0; pass < kLoweringPasses; ++pass) {
       locker.plan(blended, plants, lowered);
-      const std::vector<double> lowering = locker.pelvis_lowering(lowered);
+      const std::vector<double> lowering = locker.pelvis_lowering();
       bool changed = false;
       for (int f = 0; f < frames; ++f) {
         // Standing, the legs keep the standing pose's length.

@@ -16,7 +16,7 @@
 // toward the library's standing pose (a double-support frame) by the share
 // that shortens the stride to the speed, and distance matching uses the
 // shortened stride. Below rest_speed the blend goes on to standing, fully at
-// v = 0. Once standing dominates, both feet are planted and the phase holds:
+// v = 0; once that blend dominates, both feet are planted and the phase holds:
 // a stop freezes the step where it is and the standing blend sets the swing
 // foot down; a start from rest begins at phase 0 (left heel strike, double
 // support), next to the standing pose.
@@ -57,7 +57,7 @@ struct LocomotionSettings {
   // surge is path error (RMS up to 3.3 cm). 0.3 keeps the path within 2 cm
   // RMS.
   double forward_surge = 0.3;
-  bool foot_locking = true;
+  bool foot_locking = true;  // off: the contacts reported are the vote's (standing: the standing pose's)
   // Trajectory validation limits (mocap::validate).
   double max_speed = 3.0;      // [m/s]
   double max_turn_rate = 6.0;  // [rad/s]
@@ -69,7 +69,7 @@ struct LocomotionReport {
   int play_rate_clamped_frames = 0;  // of those, the speed was beyond what the play-rate bounds cover
   double min_play_rate = 1.0;        // cadence relative to the blended cycle's, walking frames only
   double max_play_rate = 1.0;
-  int rest_frames = 0;  // frames blended mostly toward standing
+  int rest_frames = 0;  // frames standing still (both feet planted, phase held)
   FootLockStats foot_lock;
   // Continuity: the largest frame-to-frame change of a joint's local rotation.
   double max_joint_step_rad = 0.0;

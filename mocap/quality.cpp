@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace eugene::mocap {
 namespace {
@@ -16,21 +17,17 @@ std::vector<std::vector<Vec3>> all_joint_positions(const Clip& clip) {
   return positions;
 }
 
-// The height a joint has when planted: a low percentile of its height over
-// the clip, robust to a few frames of noise.
-double planted_height(const std::vector<std::vector<Vec3>>& positions, int joint) {
+double joint_planted_height(const std::vector<std::vector<Vec3>>& positions, int joint) {
   std::vector<double> heights;
   heights.reserve(positions.size());
   for (const auto& frame : positions) heights.push_back(frame[joint].z());
-  const auto nth = heights.begin() + static_cast<long>(heights.size() / 20);
-  std::nth_element(heights.begin(), nth, heights.end());
-  return *nth;
+  return mocap::planted_height(std::move(heights));
 }
 
 ContactFlags detect_planted(const std::vector<std::vector<Vec3>>& positions, int joint, double fps,
                             const ContactThresholds& thresholds) {
   ContactFlags planted(positions.size(), 0);
-  const double floor = planted_height(positions, joint);
+  const double floor = joint_planted_height(positions, joint);
   for (std::size_t f = 1; f < positions.size(); ++f) {
     const Vec3 step = positions[f][joint] - positions[f - 1][joint];
     const double speed = step.head<2>().norm() * fps;
@@ -54,6 +51,13 @@ void accumulate_skate(const std::vector<std::vector<Vec3>>& positions, int joint
 }
 
 }  // namespace
+
+double planted_height(std::vector<double> heights) {
+  if (heights.empty()) return 0.0;
+  const auto nth = heights.begin() + static_cast<long>(heights.size() / 20);
+  std::nth_element(heights.begin(), nth, heights.end());
+  return *nth;
+}
 
 double pelvis_heading(const std::vector<Vec3>& joint_world_positions, const JointRoles& roles) {
   const Vec3 across = joint_world_positions[roles.left_leg.hip] - joint_world_positions[roles.right_leg.hip];

@@ -39,6 +39,10 @@ struct JointContacts {
   ContactFlags left_heel, left_toe, right_heel, right_toe;
 };
 
+// The height [m] a joint has when planted, from its heights over a clip: the
+// 5th percentile, robust to a few frames of noise (0 for none).
+double planted_height(std::vector<double> heights);
+
 // The DESIGN §5 contacts of a clip per foot joint: low (within the height
 // threshold of the joint's planted height) and slow. Detect them on the motion
 // before foot locking and measure the locked motion's skate with them.

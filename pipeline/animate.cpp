@@ -105,13 +105,16 @@ void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, H
   ActorAnimation& animated = animation.actors[actor];
   const retarget::SkeletonArm& arm = cast.actors[actor].arm(hand.grasp.hand);
   const int frames = animation.frame_count();
-  for (int first = std::max(0, from); first <= std::min(frames - 1, to);) {
+  const int end = std::min(frames - 1, to);
+  for (int first = std::max(0, from); first <= end;) {
     if (!hand.beyond_limits[first]) {
       ++first;
       continue;
     }
+    // A run is cut at the window's ends: frames outside it stay as they are
+    // and their swivels are the values bridged to.
     int last = first;
-    while (last + 1 < frames && hand.beyond_limits[last + 1]) ++last;
+    while (last + 1 <= end && hand.beyond_limits[last + 1]) ++last;
     const double before =
         first > 0 ? hand.swivel[first - 1] : hand.swivel[last + 1 < frames ? last + 1 : first];
     const double after = last + 1 < frames ? hand.swivel[last + 1] : before;

@@ -53,7 +53,8 @@ void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame
 
 // Re-solves the runs of frames within [first, last] on which `hand` of actor
 // a found no swivel within its joint limits, with the swivel going linearly
-// from the feasible value before the run to the one after it.
+// from the value on the frame before the run to the one after it (runs are
+// cut at first and last; frames outside are not changed).
 void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, HandTrack& hand, int first,
                             int last);
 

@@ -292,7 +292,7 @@ class Tuner {
     const int first = lo(block), last = hi(block);
     const Saved saved = save(first, last);
     const Hits before = hits(first, last);
-    const std::vector<double> steps_before = largest_steps(first, last);
+    const std::vector<std::vector<double>> steps_before = largest_steps(first, last);
     bool ok = true;
     for (int f = first; f <= last; ++f) ok = change(f, profile(f, block, blend_)) && ok;
     // Re-solved arms that found no feasible swivel are bridged, as the
@@ -306,30 +306,30 @@ class Tuner {
     return false;
   }
 
-  // Per actor, the largest frame-to-frame joint rotation [rad] over frames
-  // first - 1 .. last + 1.
-  std::vector<double> largest_steps(int first, int last) const {
-    std::vector<double> largest;
+  // Per actor and joint, the largest frame-to-frame rotation [rad] over
+  // frames first - 1 .. last + 1.
+  std::vector<std::vector<double>> largest_steps(int first, int last) const {
+    std::vector<std::vector<double>> largest;
     for (const ActorAnimation& actor : animation_.actors) {
-      double step = 0.0;
+      std::vector<double>& steps = largest.emplace_back(actor.clip.skeleton.joints.size(), 0.0);
       for (int f = std::max(1, first); f <= std::min(frames() - 1, last + 1); ++f) {
         const mocap::Pose& a = actor.clip.frames[f - 1];
         const mocap::Pose& b = actor.clip.frames[f];
-        for (std::size_t j = 0; j < a.rotations.size(); ++j)
-          step = std::max(step, core::rotation_angle_between(a.rotations[j], b.rotations[j]));
+        for (std::size_t j = 0; j < steps.size(); ++j)
+          steps[j] = std::max(steps[j], core::rotation_angle_between(a.rotations[j], b.rotations[j]));
       }
-      largest.push_back(step);
     }
     return largest;
   }
 
   // A change may not make any joint move faster between frames than it did
-  // there before, or than the walk itself does anywhere: no pop.
-  bool no_new_pop(int first, int last, const std::vector<double>& before) const {
-    const std::vector<double> after = largest_steps(first, last);
+  // there before, beyond the largest step of the walk itself: no pop.
+  bool no_new_pop(int first, int last, const std::vector<std::vector<double>>& before) const {
+    const std::vector<std::vector<double>> after = largest_steps(first, last);
     for (std::size_t a = 0; a < after.size(); ++a) {
       const double walk = animation_.actors[a].locomotion.report.max_joint_step_rad;
-      if (after[a] > std::max(before[a], walk) + 1e-9) return false;
+      for (std::size_t j = 0; j < after[a].size(); ++j)
+        if (after[a][j] > std::max(before[a][j], walk) + 1e-9) return false;
     }
     return true;
   }

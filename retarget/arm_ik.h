@@ -45,10 +45,11 @@ using core::Vec3;
 // Limit of a 3-DOF joint whose local rotation q turns a bone.
 //  swing: the bone direction q·bone_axis, seen in the joint's parent frame,
 //         must lie within cone_half_angle of cone_axis (a circular cone);
-//  twist: q = swing ∘ twist with swing the shortest arc taking bone_axis to
-//         q·bone_axis and twist a rotation about bone_axis by τ ∈ [twist_min,
-//         twist_max] (twist is undefined only when the bone points exactly
-//         opposite bone_axis; keep such directions outside the cone).
+//  twist: measured on q · reference (reference = identity: on q itself):
+//         that is swing ∘ twist with swing the shortest arc taking
+//         t = reference⁻¹ · bone_axis to the bone and twist a rotation about t
+//         by τ ∈ [twist_min, twist_max] (twist is undefined only when the bone
+//         points exactly opposite t; keep such directions outside the cone).
 struct SwingTwistLimit {
   Vec3 bone_axis = Vec3::UnitY();      // unit, joint's local frame: the bone at rest
   Vec3 cone_axis = Vec3::UnitY();      // unit, joint's parent frame

@@ -7,7 +7,7 @@ format: eugene-scene/1
 name: pizza
 units: m
 fps: 30
-seed: 1
+seed: 9
 
 environment:
   # Outer walls: 9.4 m x 5 m, 2.7 m high.

@@ -58,7 +58,7 @@ TEST_P(BuiltinSceneGolden, FramesMatchTheirGoldens) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Thesis, BuiltinSceneGolden,
-                         ::testing::Values(Golden{"mariachi", "0,108,216"}, Golden{"pizza", "0,142,284"},
+                         ::testing::Values(Golden{"mariachi", "0,108,216"}, Golden{"pizza", "0,140,279"},
                                            Golden{"columns", "0,200,254"}, Golden{"factory", "0,150,293"}),
                          [](const auto& param_info) { return std::string(param_info.param.scene); });
 
