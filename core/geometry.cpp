@@ -18,4 +18,9 @@ double rotation_angle_between(const Quat& a, const Quat& b) {
   return 2.0 * std::atan2(relative.vec().norm(), std::abs(relative.w()));
 }
 
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
 }  // namespace eugene::core

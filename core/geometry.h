@@ -23,4 +23,8 @@ double wrap_angle(double angle);
 // Rotation angle [rad, 0..pi] between two unit quaternions, sign-insensitive.
 double rotation_angle_between(const Quat& a, const Quat& b);
 
+// 3x² − 2x³ of x clamped to [0, 1]: 0 to 1 with zero slope at both ends,
+// the ease of every blend in and out.
+double smoothstep(double x);
+
 }  // namespace eugene::core

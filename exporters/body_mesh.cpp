@@ -81,11 +81,6 @@ constexpr double kMaxBlend = 0.45;   // [fraction of the shorter bone at the joi
 constexpr double kHeadTip = 0.12;    // [fraction of stature] head length when the file gives no End Site
 constexpr double kHandTip = 0.10;    // [fraction of stature] hand length when the file gives no End Site
 
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
-
 // What the skeleton's roles say about each joint and bone.
 class Anatomy {
  public:
@@ -263,11 +258,11 @@ class Builder {
     double to_parent = 0.0, to_end = 0.0;
     if (blend_start) {
       const double h = blend_[bone.joint];
-      to_parent = 1.0 - smoothstep((from_start + h) / (2.0 * h));
+      to_parent = 1.0 - core::smoothstep((from_start + h) / (2.0 * h));
     }
     if (blend_end && bone.end_joint >= 0) {
       const double h = blend_[bone.end_joint];
-      to_end = smoothstep((from_start - length + h) / (2.0 * h));
+      to_end = core::smoothstep((from_start - length + h) / (2.0 * h));
     }
     std::vector<Influence> list{{bone.joint, 1.0 - to_parent - to_end}};
     if (to_parent > 0.0) list.push_back({skeleton_.joints[bone.joint].parent, to_parent});

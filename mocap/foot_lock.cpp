@@ -36,11 +36,6 @@ constexpr double kLoweringMargin = 0.005;
 // [s] half-width of the smooth bump a pelvis lowering is spread over.
 constexpr double kLoweringSpread = 0.15;
 
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
-
 // The pelvis's forward direction on the floor: (left hip - right hip) x up.
 Vec3 pelvis_forward(const WorldPose& world, const JointRoles& roles) {
   const Vec3 across = world.positions[roles.left_leg.hip] - world.positions[roles.right_leg.hip];
@@ -320,7 +315,7 @@ struct FootPlanner {
         Vec3 shift = Vec3::Zero();
         Quat turn = Quat::Identity();
         if (before >= 0 && after >= 0) {
-          const double u = smoothstep(static_cast<double>(f - before) / (after - before));
+          const double u = core::smoothstep(static_cast<double>(f - before) / (after - before));
           shift = (1.0 - u) * correction(before) + u * correction(after);
           turn = targets[before].turn.slerp(u, targets[after].turn);
         } else if (before >= 0 || after >= 0) {

@@ -16,11 +16,6 @@ constexpr double kMinWeight = 1e-4;
 // again; the pins shift a little each time, so a few rounds settle it.
 constexpr int kLoweringPasses = 3;
 
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
-
 // Sparse per-frame weights: frame f's are entries [begin[f], begin[f + 1]).
 struct WeightTrack {
   std::vector<int> begin;
@@ -166,7 +161,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     const double period = blended_period(library, w);
     const double slowest = library.velocity_space().settings().min_play_rate * stride / period;  // [m/s]
     const double shortened = slowest > 0.0 ? std::clamp(1.0 - s.v / slowest, 0.0, 1.0) : 0.0;
-    const double standing_share = 1.0 - smoothstep(s.v / settings.rest_speed);
+    const double standing_share = 1.0 - core::smoothstep(s.v / settings.rest_speed);
     const double rest = std::max(standing_share, shortened);
     walking[f] = 1.0 - rest;
     Pose& pose = result.clip.frames[f];

@@ -32,8 +32,7 @@ double profile(int f, const Block& block, int blend) {
   if (f >= block.first && f <= block.last) return 1.0;
   const int d = f < block.first ? block.first - f : f - block.last;
   if (d > blend) return 0.0;
-  const double t = 1.0 - static_cast<double>(d) / (blend + 1);
-  return t * t * (3 - 2 * t);
+  return core::smoothstep(1.0 - static_cast<double>(d) / (blend + 1));
 }
 
 int hand_slot(BodyChain chain) { return chain == BodyChain::kLeftArm ? 0 : 1; }
@@ -281,6 +280,7 @@ class Tuner {
     const Hits before = hits(block.first, block.last);
     bool ok = true;
     for (int f = block.first; f <= block.last; ++f) ok = change(f, 1.0) && ok;
+    bridge_all(block.first, block.last);
     ok = ok && clear(block.first, block.last, before);
     restore(saved);
     return ok;
@@ -295,15 +295,19 @@ class Tuner {
     const std::vector<std::vector<double>> steps_before = largest_steps(first, last);
     bool ok = true;
     for (int f = first; f <= last; ++f) ok = change(f, profile(f, block, blend_)) && ok;
-    // Re-solved arms that found no feasible swivel are bridged, as the
-    // manipulation stage does.
+    bridge_all(first, last);
+    if (ok && clear(first, last, before) && no_new_pop(first, last, steps_before)) return true;
+    restore(saved);
+    return false;
+  }
+
+  // Re-solved arms that found no feasible swivel in frames first..last are
+  // bridged, as the manipulation stage does.
+  void bridge_all(int first, int last) {
     for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a) {
       for (HandTrack& hand : animation_.actors[a].hands)
         if (hand.holds) bridge_infeasible_runs(animation_, cast_, a, hand, first, last);
     }
-    if (ok && clear(first, last, before) && no_new_pop(first, last, steps_before)) return true;
-    restore(saved);
-    return false;
   }
 
   // Per actor and joint, the largest frame-to-frame rotation [rad] over

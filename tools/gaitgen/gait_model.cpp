@@ -34,10 +34,6 @@ Quat rot_y(double a) { return axis_angle(a, Vec3::UnitY()); }
 Quat rot_z(double a) { return axis_angle(a, Vec3::UnitZ()); }
 
 double frac(double x) { return x - std::floor(x); }
-double smoothstep(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3.0 - 2.0 * u);
-}
 double pitch_of(const Quat& foot) { return std::asin(std::clamp((foot * Vec3::UnitX()).z(), -1.0, 1.0)); }
 double yaw_of(const Quat& q) {
   const Vec3 forward = q * Vec3::UnitX();
@@ -163,8 +159,8 @@ void WalkModel::pose_curves(Frame& frame) const {
       // Foot flat between loading response and heel-off: the curves' ankle is
       // corrected so the sole lies on the floor (the published segment angles
       // do not close the chain exactly).
-      const double flat =
-          leg.phase < 0.10 ? smoothstep(leg.phase / 0.10) : 1.0 - smoothstep((leg.phase - 0.40) / 0.12);
+      const double flat = leg.phase < 0.10 ? core::smoothstep(leg.phase / 0.10)
+                                           : 1.0 - core::smoothstep((leg.phase - 0.40) / 0.12);
       leg.pitch_fix = -flat * pitch_of(rot_z(leg.yaw_fix) * leg.foot_curve);
       leg.toe_extension = std::clamp(-pitch_of(leg.foot()), 0.0, kMaxToeExtension);
     }
@@ -240,7 +236,7 @@ std::vector<Frame> WalkModel::simulate() const {
     }
     if (placed[kLeft] && placed[kRight]) {
       const int lead = frame.legs[kLeft].phase < frame.legs[kRight].phase ? kLeft : kRight;
-      const double w = smoothstep(frame.legs[lead].phase / kDoubleSupport);
+      const double w = core::smoothstep(frame.legs[lead].phase / kDoubleSupport);
       frame.root = (1.0 - w) * placement[1 - lead] + w * placement[lead];
     } else {
       frame.root = placed[kLeft] ? placement[kLeft] : placement[kRight];
@@ -295,7 +291,7 @@ std::vector<Frame> WalkModel::simulate() const {
       const LegFrame* after = end < count ? &frames[end].legs[side] : nullptr;
       for (int k = i; k < end; ++k) {
         LegFrame& leg = frames[k].legs[side];
-        const double u = smoothstep(static_cast<double>(k - i + 1) / (end - i + 1));
+        const double u = core::smoothstep(static_cast<double>(k - i + 1) / (end - i + 1));
         const Vec3 from_offset = before ? before->offset : Vec3::Zero();
         const Vec3 to_offset = after ? after->offset : Vec3::Zero();
         leg.offset = (1.0 - u) * from_offset + u * to_offset;
@@ -303,7 +299,7 @@ std::vector<Frame> WalkModel::simulate() const {
         const double from_yaw = before ? before->yaw_fix : 0.0;
         const double to_yaw = after ? after->yaw_fix : 0.0;
         leg.yaw_fix = (1.0 - u) * from_yaw + u * to_yaw;
-        const double release = smoothstep(static_cast<double>(k - i + 1) / (0.5 * (end - i + 1)));
+        const double release = core::smoothstep(static_cast<double>(k - i + 1) / (0.5 * (end - i + 1)));
         leg.toe_extension = before ? (1.0 - release) * before->toe_extension : 0.0;
       }
       // Where the curves would drag the toes, the ankle is lifted by a bump
@@ -437,16 +433,23 @@ mocap::Clip rest_clip(const MannequinDims& dims) {
 std::vector<WalkSpec> default_library() {
   const double d = kDeg;
   return {
-      {"walk_v060_straight", 0.6, 0.0},    {"walk_v100_straight", 1.0, 0.0},
-      {"walk_v150_straight", 1.5, 0.0},    {"walk_v100_left30", 1.0, 30 * d},
-      {"walk_v100_right30", 1.0, -30 * d}, {"walk_v100_left60", 1.0, 60 * d},
-      {"walk_v100_right60", 1.0, -60 * d}, {"walk_v060_left30", 0.6, 30 * d},
-      {"walk_v060_right30", 0.6, -30 * d}, {"walk_v150_left30", 1.5, 30 * d},
+      {"walk_v060_straight", 0.6, 0.0},
+      {"walk_v100_straight", 1.0, 0.0},
+      {"walk_v150_straight", 1.5, 0.0},
+      {"walk_v100_left30", 1.0, 30 * d},
+      {"walk_v100_right30", 1.0, -30 * d},
+      {"walk_v100_left60", 1.0, 60 * d},
+      {"walk_v100_right60", 1.0, -60 * d},
+      {"walk_v060_left30", 0.6, 30 * d},
+      {"walk_v060_right30", 0.6, -30 * d},
+      {"walk_v150_left30", 1.5, 30 * d},
       {"walk_v150_right30", 1.5, -30 * d},
       // Slow, tight turns: what a person carrying something does in a narrow
       // room, and what lets the planner bend a path within a door's width.
-      {"walk_v080_left65", 0.8, 65 * d},   {"walk_v080_right65", 0.8, -65 * d},
-      {"walk_v100_left80", 1.0, 80 * d},   {"walk_v100_right80", 1.0, -80 * d},
+      {"walk_v080_left65", 0.8, 65 * d},
+      {"walk_v080_right65", 0.8, -65 * d},
+      {"walk_v100_left80", 1.0, 80 * d},
+      {"walk_v100_right80", 1.0, -80 * d},
   };
 }
 
