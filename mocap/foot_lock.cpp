@@ -128,6 +128,7 @@ struct FootPlanner {
   double ankle_floor, toe_floor;          // [m] planted heights in the sources
   double design_floor;                    // [m] the blend's planted ankle height by DESIGN §5
   double max_heel_step;                   // [m/frame] of a rolling heel near the floor
+  double foot_length;                     // [m] ankle to toe, 0 without a toe joint
 
   // One contact's pins [m, world] and its foot direction on the floor.
   struct Pins {
@@ -159,13 +160,12 @@ struct FootPlanner {
   bool has_toe() const { return leg.toe >= 0; }
   const Vec3& ankle(int f) const { return blended[f].positions[leg.ankle]; }
   Vec3 foot(int f) const { return has_toe() ? Vec3(blended[f].positions[leg.toe] - ankle(f)) : Vec3::Zero(); }
-  double foot_length() const { return has_toe() ? foot(0).norm() : 0.0; }
 
   // The ankle→toe vector pointing along `direction` on the floor with the
   // toe at its planted height when the ankle is at its own.
   Vec3 flat_foot(const Vec2& direction) const {
     const double rise = toe_floor - ankle_floor;
-    const double along = std::sqrt(std::max(0.0, foot_length() * foot_length() - rise * rise));
+    const double along = std::sqrt(std::max(0.0, foot_length * foot_length - rise * rise));
     return {along * direction.x(), along * direction.y(), rise};
   }
 
@@ -269,8 +269,7 @@ struct FootPlanner {
         if ((ankle_target - hip).norm() <= soft) {
           target.ankle = ankle_target;
           target.turn = turn;
-        } else if (const auto pivoted =
-                       point_within_reach(hip, soft, pins.toe, foot_length(), ankle_target)) {
+        } else if (const auto pivoted = point_within_reach(hip, soft, pins.toe, foot_length, ankle_target)) {
           target.ankle = *pivoted;
           target.turn = Quat::FromTwoVectors(turn * foot_vector, pins.toe - *pivoted) * turn;
         } else {
@@ -400,14 +399,18 @@ std::vector<FootTarget> FootLocker::plan_foot(const LegRoles& leg, int foot,
   // are measured on.
   std::vector<double> heights(frames);
   for (std::size_t f = 0; f < frames; ++f) heights[f] = blended[f].positions[leg.ankle].z() + lowered[f];
-  const FootPlanner planner{.leg = leg,
-                            .roles = roles_,
-                            .blended = blended,
-                            .lowered = lowered,
-                            .ankle_floor = ankle_floor_height_,
-                            .toe_floor = toe_floor_height_,
-                            .design_floor = planted_height(std::move(heights)),
-                            .max_heel_step = max_heel_step_};
+  const FootPlanner planner{
+      .leg = leg,
+      .roles = roles_,
+      .blended = blended,
+      .lowered = lowered,
+      .ankle_floor = ankle_floor_height_,
+      .toe_floor = toe_floor_height_,
+      .design_floor = planted_height(std::move(heights)),
+      .max_heel_step = max_heel_step_,
+      .foot_length = leg.toe >= 0 && frames > 0
+                         ? (blended[0].positions[leg.toe] - blended[0].positions[leg.ankle]).norm()
+                         : 0.0};
   return planner.plan(heel, toe, lowering);
 }
 
