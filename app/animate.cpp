@@ -4,8 +4,7 @@
 // place at the end, so DIR holds either a complete run or, after a failed
 // one, only report.json saying which stage failed and why.
 
-#include <unistd.h>
-
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include "app/commands.h"
 #include "app/scene_job.h"
 #include "core/files.h"
+#include "core/output_folder.h"
 #include "exporters/body_mesh.h"
 #include "exporters/fbx_export.h"
 #include "exporters/gltf_export.h"
@@ -225,21 +225,12 @@ core::Result<nlohmann::ordered_json> write_outputs(const fs::path& dir, const Sc
   return files;
 }
 
-// Replaces `dir` by `staged` (both in the same parent folder).
-core::Result<void> move_into_place(const fs::path& staged, const fs::path& dir) {
+// Whether `file` lies in `dir` (absolute, normal) or below it.
+bool inside(const fs::path& file, const fs::path& dir) {
   std::error_code ec;
-  const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
-  const bool had = fs::exists(dir);
-  if (had) fs::rename(dir, old, ec);
-  if (!ec) fs::rename(staged, dir, ec);
-  if (ec) {
-    if (had && !fs::exists(dir)) fs::rename(old, dir);
-    fs::remove_all(staged);
-    return core::fail(core::ErrorCode::kCannotWrite, "cannot move the outputs into place: " + ec.message(),
-                      dir.string());
-  }
-  if (had) fs::remove_all(old, ec);
-  return {};
+  const fs::path absolute = fs::absolute(file, ec).lexically_normal();
+  const auto [d, f] = std::mismatch(dir.begin(), dir.end(), absolute.begin(), absolute.end());
+  return !ec && d == dir.end();
 }
 
 }  // namespace
@@ -262,9 +253,24 @@ core::Result<int> run_animate(const Argv& argv) {
     return core::fail(core::ErrorCode::kUsage,
                       "FBX export needs Blender (Debian package blender): install it or choose --format glb");
   }
+  // Before any work: a folder that is not ours is refused, not discovered
+  // after a whole run.
+  auto folder = core::OutputFolder::claim(*output);
+  if (!folder) return std::unexpected(folder.error());
+  if (const auto roadmap = args->value("--roadmap"); roadmap && inside(*roadmap, folder->dir())) {
+    return core::fail(core::ErrorCode::kUsage,
+                      "is inside the output folder, which each run replaces: keep the roadmap beside it",
+                      *roadmap);
+  }
+  const std::string scene_arg = args->positional.empty() ? "mariachi" : args->positional[0];
+  if (const fs::path scene = scene_file(scene_arg); inside(scene, folder->dir())) {
+    return core::fail(core::ErrorCode::kUsage,
+                      "is inside the output folder, which the run replaces: keep scenes out of it",
+                      scene.string());
+  }
   const Progress progress(*args);
   const auto load_begin = std::chrono::steady_clock::now();
-  auto job = load_scene_job(args->positional.empty() ? "mariachi" : args->positional[0], *args, progress);
+  auto job = load_scene_job(scene_arg, *args, progress);
   if (!job) return std::unexpected(job.error());
   const double load_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - load_begin).count();
@@ -274,25 +280,17 @@ core::Result<int> run_animate(const Argv& argv) {
       [&](const std::string& stage, const std::string& detail) { progress.stage(stage, detail); });
   if (!run) return std::unexpected(run.error());
 
+  auto staged = folder->stage();
+  if (!staged) return std::unexpected(staged.error());
   const fs::path dir = *output;
-  std::error_code ec;
-  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
-  const fs::path staged = dir.string() + ".partial-" + std::to_string(::getpid());
-  fs::remove_all(staged, ec);
-  if (!fs::create_directory(staged, ec))
-    return core::fail(core::ErrorCode::kCannotWrite, "cannot create the output folder: " + ec.message(),
-                      staged.string());
 
   double export_seconds = 0.0;
   nlohmann::ordered_json files = nlohmann::json::array();
   if (run->ok) {
     progress.stage("export", dir.string());
     const auto begin = std::chrono::steady_clock::now();
-    auto written = write_outputs(staged, *job, *run, *formats);
-    if (!written) {
-      fs::remove_all(staged, ec);
-      return std::unexpected(written.error());
-    }
+    auto written = write_outputs(*staged, *job, *run, *formats);
+    if (!written) return std::unexpected(written.error());
     files = std::move(*written);
     export_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }
@@ -301,11 +299,9 @@ core::Result<int> run_animate(const Argv& argv) {
   // the velocity space): before the thesis' stages, so reported apart.
   report["timings_s"]["scene_and_library_load"] = load_seconds;
   report["outputs"] = files;
-  if (auto written = core::write_file_atomic(staged / "report.json", report.dump(2) + "\n"); !written) {
-    fs::remove_all(staged, ec);
+  if (auto written = core::write_file_atomic(*staged / "report.json", report.dump(2) + "\n"); !written)
     return std::unexpected(written.error());
-  }
-  if (auto moved = move_into_place(staged, dir); !moved) return std::unexpected(moved.error());
+  if (auto moved = folder->commit(); !moved) return std::unexpected(moved.error());
 
   if (!run->ok) {
     std::fprintf(stderr, "eugene animate: %s failed: %s\n", run->failed_stage.c_str(), run->reason.c_str());

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/files.h"
+
 namespace eugene::app {
 
 using core::ErrorCode;
@@ -45,6 +47,35 @@ core::Result<Args> parse_args(const std::vector<std::string>& argv,
     }
   }
   return args;
+}
+
+namespace {
+
+// The same file, through links of either kind, or the same path yet to be made.
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ec, ec_a, ec_b;
+  if (std::filesystem::equivalent(a, b, ec) && !ec) return true;
+  const auto normal_a = std::filesystem::weakly_canonical(a, ec_a);
+  const auto normal_b = std::filesystem::weakly_canonical(b, ec_b);
+  return !ec_a && !ec_b && normal_a == normal_b;
+}
+
+}  // namespace
+
+core::Result<void> check_output_files(const std::vector<std::string>& outputs,
+                                      const std::vector<std::filesystem::path>& inputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    if (auto usable = core::check_output_file(outputs[i]); !usable) return usable;
+    for (const std::filesystem::path& input : inputs) {
+      if (same_file(outputs[i], input))
+        return fail(ErrorCode::kUsage, "is also an input: writing it would destroy it", outputs[i]);
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (same_file(outputs[i], outputs[j]))
+        return fail(ErrorCode::kUsage, "is named for two outputs", outputs[i]);
+    }
+  }
+  return {};
 }
 
 core::Result<double> parse_number(const std::string& option, const std::string& text) {

@@ -2,6 +2,7 @@
 // A small command-line reader: positional words and --options, with the
 // usage errors (exit 64) every subcommand reports the same way.
 
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
@@ -26,6 +27,12 @@ struct Args {
 core::Result<Args> parse_args(const std::vector<std::string>& argv,
                               const std::set<std::string>& value_options,
                               const std::set<std::string>& flag_options);
+
+// Before any work: every output file may be written (core::check_output_file),
+// none is one of the `inputs` (nor, when it does not exist yet, names the same
+// path) and no two outputs are the same file. kUsage or kCannotWrite.
+core::Result<void> check_output_files(const std::vector<std::string>& outputs,
+                                      const std::vector<std::filesystem::path>& inputs);
 
 core::Result<double> parse_number(const std::string& option, const std::string& text);
 

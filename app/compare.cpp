@@ -33,6 +33,9 @@ core::Result<int> run_compare(const Argv& argv) {
     return core::fail(core::ErrorCode::kUsage, "usage: eugene compare A.png B.png [--diff DIFF.png]");
   const std::string& a_path = args->positional[0];
   const std::string& b_path = args->positional[1];
+  if (const auto diff = args->value("--diff"))
+    if (auto usable = check_output_files({*diff}, {a_path, b_path}); !usable)
+      return std::unexpected(usable.error());
   auto a = read_picture(a_path);
   if (!a) return std::unexpected(a.error());
   auto b = read_picture(b_path);

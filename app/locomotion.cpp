@@ -39,6 +39,18 @@ core::Result<int> run_locomotion(const Argv& argv) {
     return core::fail(core::ErrorCode::kUsage,
                       "-o " + *output + ": eugene locomotion writes BVH, name it *.bvh");
   }
+  std::vector<std::string> outputs{*output};
+  if (const auto report_path = args->value("--report")) outputs.push_back(*report_path);
+  if (auto usable = check_output_files(outputs, {*path_spec}); !usable)
+    return std::unexpected(usable.error());
+  // A clip written into the library would become one of its clips, or replace one.
+  std::error_code ec;
+  const auto library_root = std::filesystem::weakly_canonical(*library_dir, ec);
+  for (const std::string& name : outputs) {
+    const auto parent = std::filesystem::weakly_canonical(std::filesystem::absolute(name).parent_path(), ec);
+    if (!ec && parent == library_root)
+      return core::fail(core::ErrorCode::kUsage, "is inside the motion library: write it elsewhere", name);
+  }
   double fps = 30.0;
   if (const auto text = args->value("--fps")) {
     auto value = parse_number("--fps", *text);

@@ -51,7 +51,10 @@ Commands:
         glTF 2, Y up, metres), one BVH per actor, object.json (the object's
         track), plan.json, top.png and report.json (stage timings, quality
         figures, what tuning changed, every output's size and write time);
-        it is replaced only when the run is complete. --format picks the
+        it is replaced only when the run is complete, and only when it is
+        absent, empty or an earlier run's output (its .eugene-output lists
+        every file a run put there; a folder with any other file is refused
+        before any work, exit 73). --format picks the
         animation files (default glb,bvh); fbx converts the GLB with headless
         Blender (Debian package blender; scripts/setup.sh installs it) and
         fails at once, exit 64, when Blender is missing.
@@ -82,6 +85,11 @@ Commands:
 
   --help       this text
   --version    the version
+
+Output files are written whole (temporary name, then rename). An output that
+would replace a folder, a device, a pipe, a symbolic link or one of the
+command's inputs is refused before any work (64 or 73); --roadmap only ever
+replaces a roadmap file of Eugene's (or an empty file).
 
 Exit status: 0 ok, 1 some batch jobs failed, 64 usage, 65 bad input data,
 66 input file missing, 70 internal error, 73 cannot write output.

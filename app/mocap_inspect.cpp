@@ -158,6 +158,10 @@ core::Result<int> run_mocap_inspect(const Argv& argv) {
     files = std::move(*listed);
   }
 
+  if (const auto output = args->value("-o")) {
+    if (auto usable = check_output_files({*output}, files); !usable) return std::unexpected(usable.error());
+  }
+
   const bool json = args->flag("--json");
   ordered_json clips = ordered_json::array(), errors = ordered_json::array();
   std::string text;

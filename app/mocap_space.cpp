@@ -18,6 +18,11 @@ core::Result<int> run_mocap_space(const Argv& argv) {
     return core::fail(core::ErrorCode::kUsage,
                       "usage: eugene mocap space DIR [--png FILE] [--trace PATH_SPEC]");
   }
+  if (const auto png = args->value("--png")) {
+    std::vector<std::filesystem::path> inputs;
+    if (const auto spec = args->value("--trace")) inputs.emplace_back(*spec);
+    if (auto usable = check_output_files({*png}, inputs); !usable) return std::unexpected(usable.error());
+  }
   mocap::MotionLibrarySettings settings;
   settings.add_mirrored = !args->flag("--no-mirror");
   auto library = mocap::MotionLibrary::load(args->positional[0], settings);

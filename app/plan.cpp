@@ -52,6 +52,12 @@ core::Result<int> run_plan(const Argv& argv) {
                       "[--seed N] -o PLAN.json "
                       "[--png TOP.png]");
   }
+  // Before any work: outputs that cannot be written, or would replace an input.
+  std::vector<std::string> outputs{*output};
+  if (const auto png = args->value("--png")) outputs.push_back(*png);
+  std::vector<std::filesystem::path> inputs{scene_file(args->positional[0])};
+  if (const auto roadmap = args->value("--roadmap")) inputs.emplace_back(*roadmap);
+  if (auto usable = check_output_files(outputs, inputs); !usable) return std::unexpected(usable.error());
   const Progress progress(*args);
   auto job = load_scene_job(args->positional[0], *args, progress);
   if (!job) return std::unexpected(job.error());

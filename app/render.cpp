@@ -135,6 +135,15 @@ core::Result<int> run_render(const Argv& argv) {
 
   fs::path input = args->positional[0];
   if (fs::is_directory(input)) input /= "scene.glb";
+  // Before any work: frames go into a folder, the video into a file.
+  std::error_code ec;
+  if (const auto type = fs::status(*output, ec).type();
+      output->empty() || (type != fs::file_type::not_found && type != fs::file_type::directory)) {
+    return core::fail(output->empty() ? core::ErrorCode::kUsage : core::ErrorCode::kCannotWrite,
+                      "-o needs a folder for the frames; this is not one", *output);
+  }
+  if (const auto video = args->value("--video"))
+    if (auto usable = check_output_files({*video}, {input}); !usable) return std::unexpected(usable.error());
   if (!fs::exists(input)) return core::fail(core::ErrorCode::kMissingInput, "no such file", input.string());
   auto scene = exporters::read_gltf_scene(input, fps);
   if (!scene) return std::unexpected(scene.error());

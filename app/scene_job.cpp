@@ -7,6 +7,7 @@
 
 #include "core/files.h"
 #include "core/hash.h"
+#include "pipeline/roadmap_file.h"
 #include "scenes/scene_loader.h"
 
 namespace eugene::app {
@@ -45,12 +46,25 @@ void Progress::stage(const std::string& name, const std::string& detail) const {
   }
 }
 
-core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& args,
-                                      const Progress& progress) {
+std::filesystem::path scene_file(const std::string& scene_arg) {
   std::filesystem::path file = scene_arg;
   // A bare name that is not a file is a built-in scene.
-  if (!std::filesystem::exists(file) && file.extension().empty() && !scene_arg.contains('/')) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec) && file.extension().empty() && !scene_arg.contains('/')) {
     file = std::filesystem::path(EUGENE_ASSETS_DIR) / "scenes" / (scene_arg + ".yaml");
+  }
+  return file;
+}
+
+core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& args,
+                                      const Progress& progress) {
+  const std::filesystem::path file = scene_file(scene_arg);
+  // Before any work: --roadmap is read and rewritten, so it must be a roadmap.
+  if (auto roadmap = args.value("--roadmap")) {
+    if (auto usable = pipeline::check_roadmap_target(*roadmap); !usable)
+      return std::unexpected(usable.error());
+    if (auto distinct = core::check_not_input(*roadmap, file, "scene file"); !distinct)
+      return std::unexpected(distinct.error());
   }
   scenes::SceneLoadOptions options;
   if (auto dirs = args.value("--search-path")) options.search_path = split_search_path(*dirs);

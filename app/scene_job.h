@@ -37,6 +37,9 @@ struct SceneJob {
   pipeline::PlannerSettings planner;
 };
 
+// The scene file `scene_arg` names: the file itself, or a built-in scene's.
+std::filesystem::path scene_file(const std::string& scene_arg);
+
 // `scene_arg` is a scene file, or the name of a built-in scene in
 // assets/scenes ("mariachi"); --search-path DIR[:DIR...], --roadmap FILE and
 // --time-budget SECONDS (instead of the scene's planning.time_budget) come

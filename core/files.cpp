@@ -13,9 +13,13 @@ namespace fs = std::filesystem;
 Result<std::string> read_file(const fs::path& path, std::size_t max_bytes) {
   std::error_code ec;
   const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) return fail(ErrorCode::kMissingInput, "no such file", path.string());
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    return fail(ErrorCode::kMissingInput, "cannot read: " + ec.message(), path.string());
+  if (!fs::exists(status)) return fail(ErrorCode::kMissingInput, "no such file", path.string());
   if (fs::is_directory(status))
     return fail(ErrorCode::kMissingInput, "is a directory, not a file", path.string());
+  if (!fs::is_regular_file(status))
+    return fail(ErrorCode::kMissingInput, "is not a regular file (a device, pipe or socket)", path.string());
   const auto size = fs::file_size(path, ec);
   if (ec) return fail(ErrorCode::kMissingInput, "cannot read: " + ec.message(), path.string());
   if (size > max_bytes) {
@@ -33,7 +37,41 @@ Result<std::string> read_file(const fs::path& path, std::size_t max_bytes) {
   return bytes;
 }
 
+Result<void> check_output_file(const fs::path& path) {
+  const std::string name = path.string();
+  if (name.empty()) return fail(ErrorCode::kUsage, "an output file name is empty");
+  if (name.back() == '/')
+    return fail(ErrorCode::kUsage, "names a folder (ends in '/'), an output file is expected", name);
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    return fail(ErrorCode::kCannotWrite, "cannot check the output: " + ec.message(), name);
+  switch (status.type()) {
+    case fs::file_type::not_found:
+    case fs::file_type::regular:
+      return {};
+    case fs::file_type::directory:
+      return fail(ErrorCode::kCannotWrite, "is a folder: refusing to replace it by a file", name);
+    case fs::file_type::symlink:
+      return fail(ErrorCode::kCannotWrite, "is a symbolic link: refusing to replace it; name its target",
+                  name);
+    default:
+      return fail(ErrorCode::kCannotWrite,
+                  "is not a regular file (a device, pipe or socket): refusing to replace it", name);
+  }
+}
+
+Result<void> check_not_input(const fs::path& output, const fs::path& input, std::string_view what) {
+  std::error_code ec;
+  if (fs::equivalent(output, input, ec) && !ec) {
+    return fail(ErrorCode::kUsage, "is the " + std::string(what) + ": writing it would destroy the input",
+                output.string());
+  }
+  return {};
+}
+
 Result<void> write_file_atomic(const fs::path& path, std::string_view content) {
+  if (auto usable = check_output_file(path); !usable) return usable;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(dir, ec);

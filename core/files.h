@@ -1,7 +1,9 @@
 #pragma once
 // File access with the error rules of DESIGN §3: reads are size-capped before
 // allocating; writes go to a temporary name in the same folder and are renamed
-// into place, so a failed run never leaves a partial file.
+// into place, so a failed run never leaves a partial file, and they never
+// replace anything but a regular file, so a careless -o cannot destroy a
+// folder, a device or a link.
 
 #include <cstddef>
 #include <filesystem>
@@ -16,7 +18,20 @@ namespace eugene::core {
 // larger than max_bytes.
 Result<std::string> read_file(const std::filesystem::path& path, std::size_t max_bytes);
 
-// Writes `content` atomically (temp + rename); kCannotWrite on failure.
+// Whether an output file may be written at `path`, for commands to ask before
+// any work. kUsage for an empty name or one ending in '/' (a folder, not a
+// file); kCannotWrite when something other than a regular file is there (a
+// folder, a device, a pipe, a socket, a symbolic link): replacing it would
+// destroy it.
+Result<void> check_output_file(const std::filesystem::path& path);
+
+// kUsage when `output` and `input` name the same existing file: the output
+// would destroy what it is made from. `what` names the input in the message.
+Result<void> check_not_input(const std::filesystem::path& output, const std::filesystem::path& input,
+                             std::string_view what);
+
+// Writes `content` atomically (temp + rename) after check_output_file;
+// kCannotWrite on failure.
 Result<void> write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace eugene::core

@@ -5,6 +5,8 @@
 #include <string>
 #include <system_error>
 
+#include "core/files.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -32,6 +34,7 @@ VideoFile::~VideoFile() = default;
 
 core::Result<VideoFile> VideoFile::open(const std::filesystem::path& path, int width, int height,
                                         double fps) {
+  if (auto usable = core::check_output_file(path); !usable) return std::unexpected(usable.error());
   auto state = std::make_unique<State>();
   state->path = path;
   // The container is chosen from the extension, so the temporary keeps it.
@@ -71,6 +74,7 @@ core::Result<void> VideoFile::add(const Image& frame) {
 
 core::Result<void> VideoFile::finish() {
   state_->writer.release();
+  if (auto usable = core::check_output_file(state_->path); !usable) return usable;
   std::error_code error;
   std::filesystem::rename(state_->temporary, state_->path, error);
   if (error)

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 
 #include "core/files.h"
 #include "core/hash.h"
@@ -148,8 +149,24 @@ std::uint64_t roadmap_key(const ReducedModel& model, const LearnSettings& settin
   return fnv1a(w.bytes());
 }
 
+core::Result<void> check_roadmap_target(const std::filesystem::path& file) {
+  if (auto usable = core::check_output_file(file); !usable) return usable;
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec) || std::filesystem::file_size(file, ec) == 0) return {};
+  std::ifstream in(file, std::ios::binary);
+  char head[sizeof kMagic] = {};
+  in.read(head, sizeof head);
+  if (!in || std::memcmp(head, kMagic, sizeof kMagic) != 0) {
+    return core::fail(core::ErrorCode::kCannotWrite,
+                      "is not a roadmap file of Eugene's (no EUGRMAP header): refusing to overwrite it",
+                      file.string());
+  }
+  return {};
+}
+
 core::Result<void> save_roadmap(const std::filesystem::path& file, const Roadmap& roadmap,
                                 std::uint64_t key) {
+  if (auto usable = check_roadmap_target(file); !usable) return usable;
   Writer w;
   w.raw(std::string_view(kMagic, sizeof kMagic));
   w.u32(kRoadmapFormatVersion);

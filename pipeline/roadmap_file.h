@@ -34,6 +34,14 @@ inline constexpr std::uint32_t kRoadmapFormatVersion = 2;
 // Starts and goals are not part of it: a roadmap serves any query.
 std::uint64_t roadmap_key(const ReducedModel& model, const LearnSettings& settings);
 
+// Whether a roadmap may be written at `file`, for commands to ask before any
+// work: it must be absent, empty, or a file that starts with the magic (an
+// earlier roadmap of Eugene's, corrupt or not). Anything else — a scene, a
+// device, a folder, a link — is kCannotWrite, so --roadmap never destroys
+// what it names.
+core::Result<void> check_roadmap_target(const std::filesystem::path& file);
+
+// After check_roadmap_target, atomically.
 core::Result<void> save_roadmap(const std::filesystem::path& file, const Roadmap& roadmap, std::uint64_t key);
 
 struct LoadedRoadmap {

@@ -91,12 +91,14 @@ TEST(Animate, AnImpossibleTaskExitsOneWithOnlyAReport) {
   const fs::path dir = testing::temp_dir("animate_sealed") / "out";
   fs::create_directories(dir);
   std::ofstream(dir / "old.bvh") << "an earlier run";
+  std::ofstream(dir / ".eugene-output") << "eugene output folder\nold.bvh\n";
   const auto run = eugene("animate " + quoted(scene) + " -o " + quoted(dir) + " --quiet", "sealed");
   EXPECT_EQ(run.status, 1) << run.err;
   EXPECT_NE(run.err.find("plan failed: no path"), std::string::npos) << run.err;
   std::vector<std::string> left;
   for (const auto& entry : fs::directory_iterator(dir)) left.push_back(entry.path().filename().string());
-  EXPECT_EQ(left, std::vector<std::string>{"report.json"});
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{".eugene-output", "report.json"}));
   const auto report = nlohmann::json::parse(slurp(dir / "report.json"));
   EXPECT_EQ(report["status"], "failed");
   EXPECT_EQ(report["failed_stage"], "plan");

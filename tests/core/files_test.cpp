@@ -1,6 +1,9 @@
 #include "core/files.h"
 
+#include <sys/stat.h>
+
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -42,6 +45,47 @@ TEST(Files, WriteIntoAnUnwritablePlaceIsCannotWrite) {
   const auto result = write_file_atomic("/proc/eugene-cannot-write/out.txt", "x");
   ASSERT_FALSE(result);
   EXPECT_EQ(result.error().code, ErrorCode::kCannotWrite);
+}
+
+// An output name never replaces what is not a regular file: folders, devices,
+// pipes and links stay as they were.
+TEST(Files, WritesNeverReplaceFoldersDevicesPipesOrLinks) {
+  const fs::path dir = testing::temp_dir("files_refuse");
+  fs::create_directory(dir / "folder");
+  std::ofstream(dir / "target") << "target";
+  fs::create_symlink(dir / "target", dir / "link");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  for (const fs::path& path : {dir / "folder", dir / "link", dir / "fifo", fs::path("/dev/null")}) {
+    const auto written = write_file_atomic(path, "x");
+    ASSERT_FALSE(written) << path;
+    EXPECT_EQ(written.error().code, ErrorCode::kCannotWrite) << path;
+    EXPECT_EQ(written.error().file, path.string());
+  }
+  EXPECT_TRUE(fs::is_directory(dir / "folder"));
+  EXPECT_TRUE(fs::is_symlink(dir / "link"));
+  EXPECT_EQ(*read_file(dir / "target", 100), "target");
+  EXPECT_EQ(fs::symlink_status(dir / "fifo").type(), fs::file_type::fifo);
+  EXPECT_EQ(fs::symlink_status("/dev/null").type(), fs::file_type::character);
+  EXPECT_EQ(check_output_file("").error().code, ErrorCode::kUsage);
+  EXPECT_EQ(check_output_file(dir.string() + "/new/").error().code, ErrorCode::kUsage);
+  EXPECT_TRUE(check_output_file(dir / "new.txt"));
+  EXPECT_TRUE(check_output_file(dir / "target"));
+}
+
+TEST(Files, ReadingADeviceOrPipeIsRefusedWithoutBlocking) {
+  const fs::path fifo = testing::temp_dir("files_read_fifo") / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(read_file(fifo, 100).error().code, ErrorCode::kMissingInput);
+  EXPECT_EQ(read_file("/dev/zero", 100).error().code, ErrorCode::kMissingInput);
+}
+
+TEST(Files, AnOutputThatIsItsInputIsAUsageError) {
+  const fs::path dir = testing::temp_dir("files_not_input");
+  std::ofstream(dir / "scene.yaml") << "scene";
+  fs::create_hard_link(dir / "scene.yaml", dir / "hard.yaml");
+  EXPECT_EQ(check_not_input(dir / "hard.yaml", dir / "scene.yaml", "scene file").error().code,
+            ErrorCode::kUsage);
+  EXPECT_TRUE(check_not_input(dir / "other.yaml", dir / "scene.yaml", "scene file"));
 }
 
 }  // namespace
