@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <system_error>
 
 #include <unistd.h>
@@ -10,16 +11,38 @@ namespace eugene::core {
 
 namespace fs = std::filesystem;
 
-Result<std::string> read_file(const fs::path& path, std::size_t max_bytes) {
+namespace {
+
+// Why `path` cannot be read as a file, or nothing.
+std::optional<Error> unreadable(const fs::path& path) {
   std::error_code ec;
   const auto status = fs::status(path, ec);
   if (ec && ec != std::errc::no_such_file_or_directory)
-    return fail(ErrorCode::kMissingInput, "cannot read: " + ec.message(), path.string());
-  if (!fs::exists(status)) return fail(ErrorCode::kMissingInput, "no such file", path.string());
+    return Error{ErrorCode::kMissingInput, "cannot read: " + ec.message(), path.string(), 0};
+  if (!fs::exists(status)) return Error{ErrorCode::kMissingInput, "no such file", path.string(), 0};
   if (fs::is_directory(status))
-    return fail(ErrorCode::kMissingInput, "is a directory, not a file", path.string());
+    return Error{ErrorCode::kMissingInput, "is a directory, not a file", path.string(), 0};
   if (!fs::is_regular_file(status))
-    return fail(ErrorCode::kMissingInput, "is not a regular file (a device, pipe or socket)", path.string());
+    return Error{ErrorCode::kMissingInput, "is not a regular file (a device, pipe or socket)", path.string(),
+                 0};
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<std::string> read_file_head(const fs::path& path, std::size_t max_bytes) {
+  if (auto why = unreadable(path)) return std::unexpected(*why);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail(ErrorCode::kMissingInput, "cannot open for reading", path.string());
+  std::string bytes(max_bytes + 1, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  return bytes;
+}
+
+Result<std::string> read_file(const fs::path& path, std::size_t max_bytes) {
+  if (auto why = unreadable(path)) return std::unexpected(*why);
+  std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (ec) return fail(ErrorCode::kMissingInput, "cannot read: " + ec.message(), path.string());
   if (size > max_bytes) {

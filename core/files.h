@@ -18,6 +18,11 @@ namespace eugene::core {
 // larger than max_bytes.
 Result<std::string> read_file(const std::filesystem::path& path, std::size_t max_bytes);
 
+// The first max_bytes + 1 bytes at most (the whole file when shorter), with
+// read_file's other errors: a caller that gets more than max_bytes knows the
+// file is too long and can say on which line the limit falls.
+Result<std::string> read_file_head(const std::filesystem::path& path, std::size_t max_bytes);
+
 // Whether an output file may be written at `path`, for commands to ask before
 // any work. kUsage for an empty name or one ending in '/' (a folder, not a
 // file); kCannotWrite when something other than a regular file is there (a

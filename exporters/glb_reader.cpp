@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -13,6 +17,8 @@
 #include <assimp/Importer.hpp>
 
 #include "core/files.h"
+#include "core/isolated.h"
+#include "scenes/mesh_check.h"
 
 namespace eugene::exporters {
 namespace {
@@ -244,10 +250,138 @@ core::Result<RenderScene> convert(const aiScene& scene, const std::string& file,
   return out;
 }
 
+// A RenderScene as bytes, for the trip from the reading process: plain
+// little-endian values, vectors prefixed by their length.
+class SceneWriter {
+ public:
+  template <class T>
+  void pod(const T& v) {
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void text(const std::string& s) {
+    pod(static_cast<std::uint64_t>(s.size()));
+    bytes_ += s;
+  }
+  void affine(const Eigen::Affine3d& a) {
+    bytes_.append(reinterpret_cast<const char*>(a.data()), 16 * sizeof(double));
+  }
+  void mesh(const RenderMesh& m) {
+    text(m.name);
+    pod(m.material);
+    pod(static_cast<std::uint64_t>(m.positions.size()));
+    for (std::size_t i = 0; i < m.positions.size(); ++i) pod(m.positions[i]), pod(m.normals[i]);
+    pod(static_cast<std::uint64_t>(m.triangles.size()));
+    for (const auto& t : m.triangles) pod(t);
+  }
+  std::string scene(const RenderScene& s) {
+    pod(s.fps), pod(s.frame_count);
+    pod(static_cast<std::uint64_t>(s.fixed.size()));
+    for (const RenderMesh& m : s.fixed) mesh(m);
+    pod(static_cast<std::uint64_t>(s.skinned.size()));
+    for (const SkinnedMesh& m : s.skinned) {
+      mesh(m.mesh);
+      for (const auto& influences : m.influences) pod(influences);
+      pod(static_cast<std::uint64_t>(m.skin.size()));
+      for (const auto& frame : m.skin) {
+        pod(static_cast<std::uint64_t>(frame.size()));
+        for (const Eigen::Affine3d& a : frame) affine(a);
+      }
+    }
+    pod(static_cast<std::uint64_t>(s.rigid.size()));
+    for (const RigidMesh& m : s.rigid) {
+      mesh(m.mesh);
+      pod(static_cast<std::uint64_t>(m.track.size()));
+      for (const Eigen::Affine3d& a : m.track) affine(a);
+    }
+    pod(static_cast<std::uint64_t>(s.cameras.size()));
+    for (const scenes::Camera& c : s.cameras) text(c.name), pod(c.eye), pod(c.target), pod(c.fov);
+    return std::move(bytes_);
+  }
+
+ private:
+  std::string bytes_;
+};
+
+class SceneReader {
+ public:
+  explicit SceneReader(std::string_view bytes) : bytes_(bytes) {}
+  template <class T>
+  void pod(T& v) {
+    if (bytes_.size() - at_ < sizeof v) {
+      ok_ = false;
+      return;
+    }
+    std::memcpy(static_cast<void*>(&v), bytes_.data() + at_, sizeof v);  // plain values and Eigen vectors
+    at_ += sizeof v;
+  }
+  // A count no larger than the bytes left could hold at `unit` bytes each.
+  std::size_t count(std::size_t unit) {
+    std::uint64_t n = 0;
+    pod(n);
+    if (!ok_ || n > (bytes_.size() - at_) / std::max<std::size_t>(unit, 1)) ok_ = false;
+    return ok_ ? static_cast<std::size_t>(n) : 0;
+  }
+  void text(std::string& s) {
+    const std::size_t n = count(1);
+    s.assign(bytes_.substr(at_, n));
+    at_ += n;
+  }
+  void affine(Eigen::Affine3d& a) {
+    if (bytes_.size() - at_ < 16 * sizeof(double)) {
+      ok_ = false;
+      return;
+    }
+    std::memcpy(a.data(), bytes_.data() + at_, 16 * sizeof(double));
+    at_ += 16 * sizeof(double);
+  }
+  void mesh(RenderMesh& m) {
+    text(m.name);
+    pod(m.material);
+    m.positions.resize(count(2 * sizeof(Vec3)));
+    m.normals.resize(m.positions.size());
+    for (std::size_t i = 0; i < m.positions.size(); ++i) pod(m.positions[i]), pod(m.normals[i]);
+    m.triangles.resize(count(sizeof(m.triangles[0])));
+    for (auto& t : m.triangles) pod(t);
+  }
+  std::optional<RenderScene> scene() {
+    RenderScene s;
+    pod(s.fps), pod(s.frame_count);
+    s.fixed.resize(count(1));
+    for (RenderMesh& m : s.fixed) mesh(m);
+    s.skinned.resize(count(1));
+    for (SkinnedMesh& m : s.skinned) {
+      mesh(m.mesh);
+      m.influences.resize(m.mesh.positions.size());
+      for (auto& influences : m.influences) pod(influences);
+      m.skin.resize(count(8));
+      for (auto& frame : m.skin) {
+        frame.resize(count(16 * sizeof(double)));
+        for (Eigen::Affine3d& a : frame) affine(a);
+      }
+    }
+    s.rigid.resize(count(1));
+    for (RigidMesh& m : s.rigid) {
+      mesh(m.mesh);
+      m.track.resize(count(16 * sizeof(double)));
+      for (Eigen::Affine3d& a : m.track) affine(a);
+    }
+    s.cameras.resize(count(1));
+    for (scenes::Camera& c : s.cameras) text(c.name), pod(c.eye), pod(c.target), pod(c.fov);
+    if (!ok_ || at_ != bytes_.size()) return std::nullopt;
+    return s;
+  }
+
+ private:
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+  bool ok_ = true;
+};
+
 }  // namespace
 
 core::Result<RenderScene> read_gltf_scene(const std::filesystem::path& path, std::optional<double> fps) {
   constexpr std::size_t kMaxBytes = 1u << 30;
+  constexpr std::size_t kMaxTriangles = 20'000'000;
   const std::string file = path.string();
   const std::string extension = path.extension().string();
   if (extension != ".glb" && extension != ".gltf")
@@ -259,19 +393,41 @@ core::Result<RenderScene> read_gltf_scene(const std::filesystem::path& path, std
                           : head->find_first_not_of(" \t\r\n") == std::string::npos ||
                                 (*head)[head->find_first_not_of(" \t\r\n")] != '{')
     return core::bad_input(file, 0, "not a glTF 2.0 file");
-  try {
-    Assimp::Importer importer;
-    const unsigned flags =
-        aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_GenSmoothNormals;
-    const aiScene* scene = extension == ".glb"
-                               ? importer.ReadFileFromMemory(head->data(), head->size(), flags, "glb")
-                               : importer.ReadFile(file, flags);
-    if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0)
-      return core::bad_input(file, 0, std::string("assimp cannot read it: ") + importer.GetErrorString());
-    return convert(*scene, file, fps);
-  } catch (const std::exception& e) {
-    return core::bad_input(file, 0, std::string("assimp failed: ") + e.what());
+  // The structure first, then assimp in a child process: a hostile file
+  // gets an error, not a crash of `eugene render`.
+  scenes::MeshCheckLimits limits;
+  limits.max_triangles = kMaxTriangles;
+  if (auto checked = scenes::check_mesh_file(path, *head, limits); !checked) {
+    core::Error error = checked.error();
+    error.message = "cannot draw it: " + error.message;
+    return std::unexpected(error);
   }
+  auto reply = core::run_isolated(
+      [&]() -> core::Result<std::string> {
+        Assimp::Importer importer;
+        const unsigned flags =
+            aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_GenSmoothNormals;
+        const aiScene* scene = extension == ".glb"
+                                   ? importer.ReadFileFromMemory(head->data(), head->size(), flags, "glb")
+                                   : importer.ReadFile(file, flags);
+        if (scene == nullptr || scene->mRootNode == nullptr ||
+            (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0)
+          return core::bad_input(file, 0, std::string("assimp cannot read it: ") + importer.GetErrorString());
+        auto converted = convert(*scene, file, fps);
+        if (!converted) return std::unexpected(converted.error());
+        return SceneWriter().scene(*converted);
+      },
+      file);
+  if (!reply) {
+    core::Error error = reply.error();
+    if (error.code == core::ErrorCode::kBadInput && error.file == file &&
+        !error.message.starts_with("assimp"))
+      error.message = "reading it " + error.message;
+    return std::unexpected(error);
+  }
+  auto scene = SceneReader(*reply).scene();
+  if (!scene) return core::fail(core::ErrorCode::kInternal, "garbled scene from the reading process", file);
+  return std::move(*scene);
 }
 
 }  // namespace eugene::exporters

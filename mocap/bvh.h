@@ -32,6 +32,11 @@ struct BvhLimits {
   // joints x frames: poses take 56 bytes per joint, and joints without
   // channels cost memory without costing file bytes.
   std::size_t max_joint_frames = 20'000'000;
+  // Frame time [s]: 10 000 down to 0.1 frames a second.
+  double min_frame_time = 1e-4, max_frame_time = 10.0;
+  // |offset| and |position channel| in file units (1e7 mm is still 10 km), and
+  // |rotation channel| [deg]: beyond them a file is broken, not a capture.
+  double max_length = 1e7, max_angle = 1e5;
 };
 
 struct BvhReadOptions {

@@ -2,6 +2,7 @@
 // up-axis conversion (mocap/units.h).
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "core/files.h"
@@ -26,6 +27,13 @@ bool keyword_is(const Token& token, std::string_view keyword) {
     if (lower != k_lower) return false;
   }
   return true;
+}
+
+// A limit as a message shows it: "1e+07", "0.0001".
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 std::string quoted(const Token& token) {
@@ -133,6 +141,9 @@ core::Result<Vec3> Reader::read_offset(const Token& keyword) {
     double value = 0.0;
     if (auto reason = bvh_format::parse_number(token->text, value))
       return fail_at(*token, "OFFSET: " + *reason);
+    if (!(std::abs(value) <= limits_.max_length))
+      return fail_at(*token,
+                     "OFFSET: " + quoted(*token) + " is beyond the limit of " + number(limits_.max_length));
     if (count < 3) offset[count] = value;
     ++count;
   }
@@ -327,8 +338,10 @@ core::Result<void> Reader::read_motion(const Token& keyword) {
   if (auto reason = bvh_format::parse_number(time_token->text, frame_time)) {
     return fail_at(*time_token, "frame time: " + *reason);
   }
-  if (!(frame_time > 0.0)) {
-    return fail_at(*time_token, "frame time " + quoted(*time_token) + " must be positive");
+  if (!(frame_time >= limits_.min_frame_time && frame_time <= limits_.max_frame_time)) {
+    return fail_at(*time_token, "frame time " + quoted(*time_token) + " s is outside " +
+                                    number(limits_.min_frame_time) + " .. " + number(limits_.max_frame_time) +
+                                    " s");
   }
   clip_.fps = frame_rate(frame_time);
 
@@ -363,6 +376,13 @@ core::Result<void> Reader::read_motion(const Token& keyword) {
       }
       const Slot slot = slots[s];
       const int axis = bvh_format::axis_of(slot.channel);
+      const bool position = bvh_format::is_position(slot.channel);
+      if (!(std::abs(value) <= (position ? limits_.max_length : limits_.max_angle))) {
+        return fail_at(*token, std::string(position ? "position " : "rotation ") + quoted(*token) +
+                                   " is beyond the limit of " +
+                                   number(position ? limits_.max_length : limits_.max_angle) +
+                                   (position ? " file units" : " degrees"));
+      }
       if (bvh_format::is_position(slot.channel)) {
         pose.translations[slot.joint][axis] = value;
       } else {

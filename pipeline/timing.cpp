@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace eugene::pipeline {
@@ -240,7 +241,20 @@ core::Result<TimedPath> time_path(const PlannedPath& path, const scenes::Scene& 
       time[k] = time[k - 1] + 2 * (knots[k].sigma - knots[k - 1].sigma) / (speed[k - 1] + speed[k]);
     }
     const double total = time.back();
-    const int frames = std::max(2, static_cast<int>(std::ceil(total * settings.fps - 1e-9)) + 1);
+    const double frame_count = std::ceil(total * settings.fps - 1e-9) + 1;
+    if (!(frame_count <= kMaxTrajectoryFrames)) {
+      const auto slowest = std::min_element(
+          scene.actors.begin(), scene.actors.end(),
+          [](const auto& a, const auto& b) { return a.limits.max_speed < b.limits.max_speed; });
+      char detail[160];
+      std::snprintf(detail, sizeof detail,
+                    "the motion would take %.0f s, %.0f frames at %g fps, over the cap of %d", total,
+                    frame_count, settings.fps, kMaxTrajectoryFrames);
+      return core::bad_input(
+          scene.file.string(), slowest->line,
+          std::string(detail) + ": raise '" + slowest->name + "' limits or shorten the task");
+    }
+    const int frames = std::max(2, static_cast<int>(frame_count));
     // Time is stretched so the goal falls on the last frame; speeds only drop.
     const double stretch = ((frames - 1) / settings.fps) / total;
     std::size_t k = 0;

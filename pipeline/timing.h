@@ -66,7 +66,13 @@ struct TimedPath {
   double duration() const { return frames.size() < 2 ? 0.0 : (frames.size() - 1) / fps; }  // [s]
 };
 
-// kBadInput when the settings or a limit are unusable or the path is empty.
+// The most frames a trajectory may have (20 minutes at 30 fps): a bound on
+// the memory and time of every later stage, whatever the limits and the path.
+inline constexpr int kMaxTrajectoryFrames = 36'000;
+
+// kBadInput when the settings or a limit are unusable, the path is empty, or
+// the motion would take more than kMaxTrajectoryFrames (naming the scene file
+// and the slowest actor's line).
 core::Result<TimedPath> time_path(const PlannedPath& path, const scenes::Scene& scene,
                                   const TimingSettings& settings);
 

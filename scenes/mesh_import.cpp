@@ -12,12 +12,21 @@
 #include <utility>
 #include <vector>
 
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <string_view>
+
 #include <assimp/BaseImporter.h>
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/importerdesc.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
+
+#include "core/files.h"
+#include "core/isolated.h"
+#include "scenes/mesh_check.h"
 
 namespace eugene::scenes {
 namespace {
@@ -56,22 +65,37 @@ const AllowedExtension* find_allowed(const std::string& extension) {
   return nullptr;
 }
 
-// Opens files for reading only and refuses any over the cap, so the files a
-// mesh references (.bin buffers, .mtl libraries) are bounded like the mesh.
-class CappedIoSystem : public Assimp::DefaultIOSystem {
+// Opens files for reading only, and only inside the mesh file's folder tree
+// and under the size cap, so what a mesh references (.bin buffers, .mtl
+// libraries, COLLADA images) can neither leave that folder nor be unbounded.
+class FolderIoSystem : public Assimp::DefaultIOSystem {
  public:
-  explicit CappedIoSystem(std::uintmax_t max_bytes) : max_bytes_(max_bytes) {}
+  FolderIoSystem(fs::path root, std::uintmax_t max_bytes) : root_(std::move(root)), max_bytes_(max_bytes) {}
+
+  bool Exists(const char* file) const override {
+    return allowed(file) && Assimp::DefaultIOSystem::Exists(file);
+  }
 
   Assimp::IOStream* Open(const char* file, const char* mode) override {
-    if (file == nullptr || mode == nullptr || std::string(mode).find_first_of("wa+") != std::string::npos)
+    if (file == nullptr || mode == nullptr || std::string(mode).find_first_of("wa+") != std::string::npos ||
+        !allowed(file))
       return nullptr;
     std::error_code ec;
-    const std::uintmax_t size = fs::file_size(file, ec);
-    if (ec || size > max_bytes_) return nullptr;
+    if (!fs::is_regular_file(file, ec) || fs::file_size(file, ec) > max_bytes_ || ec) return nullptr;
     return Assimp::DefaultIOSystem::Open(file, mode);
   }
 
  private:
+  bool allowed(const char* file) const {
+    if (file == nullptr) return false;
+    std::error_code ec;
+    const fs::path normal = fs::absolute(file, ec).lexically_normal();
+    if (ec) return false;
+    const auto [r, f] = std::mismatch(root_.begin(), root_.end(), normal.begin(), normal.end());
+    return r == root_.end();
+  }
+
+  fs::path root_;  // absolute, lexically normal
   std::uintmax_t max_bytes_;
 };
 
@@ -110,9 +134,15 @@ struct Collected {
   std::string error;  // set when the file's content is unusable
 };
 
+struct CollectLimits {
+  std::size_t max_triangles = 0;
+  std::string triangle_cap_note;
+  double max_coordinate = 0.0;  // [m]
+};
+
 // Appends one instance of `source` placed by `to_output` (file node frame to
 // Eugene's metres, Z up).
-bool append_instance(const aiMesh& source, const Eigen::Matrix4d& to_output, std::size_t max_triangles,
+bool append_instance(const aiMesh& source, const Eigen::Matrix4d& to_output, const CollectLimits& limits,
                      Collected& out) {
   if (source.mVertices == nullptr || (source.mNumFaces > 0 && source.mFaces == nullptr)) {
     out.error = "mesh '" + std::string(source.mName.C_Str()) + "' has no vertex or face data";
@@ -129,6 +159,13 @@ bool append_instance(const aiMesh& source, const Eigen::Matrix4d& to_output, std
     if (!placed.allFinite()) {
       out.error =
           "mesh '" + std::string(source.mName.C_Str()) + "' vertex " + std::to_string(v) + " is not finite";
+      return false;
+    }
+    if (placed.head<3>().cwiseAbs().maxCoeff() > limits.max_coordinate) {
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%g", limits.max_coordinate);
+      out.error = "mesh '" + std::string(source.mName.C_Str()) + "' vertex " + std::to_string(v) +
+                  " lies beyond " + limit + " m of the origin (scale or unit?)";
       return false;
     }
     out.mesh.vertices.emplace_back(placed.head<3>());
@@ -151,8 +188,8 @@ bool append_instance(const aiMesh& source, const Eigen::Matrix4d& to_output, std
       }
       triangle[k] = static_cast<std::uint32_t>(first + face.mIndices[k]);
     }
-    if (out.mesh.triangles.size() >= max_triangles) {
-      out.error = "more than " + std::to_string(max_triangles) + " triangles";
+    if (out.mesh.triangles.size() >= limits.max_triangles) {
+      out.error = "more than " + std::to_string(limits.max_triangles) + " triangles";
       return false;
     }
     out.mesh.triangles.push_back(triangle);
@@ -163,13 +200,35 @@ bool append_instance(const aiMesh& source, const Eigen::Matrix4d& to_output, std
 // Walks the node hierarchy without recursion, composing node transforms, so a
 // multi-node file comes out assembled and COLLADA's <unit> (which assimp puts
 // in the root node's transform) is applied.
-bool collect(const aiScene& scene, const Eigen::Matrix4d& file_to_output, std::size_t max_triangles,
+bool collect(const aiScene& scene, const Eigen::Matrix4d& file_to_output, const CollectLimits& limits,
              Collected& out) {
   struct Pending {
     const aiNode* node;
     Eigen::Matrix4d to_output;
     std::size_t depth;
   };
+  // Every instance counted before any is expanded: a small file can place one
+  // large mesh thousands of times.
+  std::size_t instanced = 0;
+  std::vector<std::pair<const aiNode*, std::size_t>> walk{{scene.mRootNode, 0}};
+  while (!walk.empty()) {
+    const auto [node, depth] = walk.back();
+    walk.pop_back();
+    if (node == nullptr) continue;
+    if (depth > kMaxNodeDepth) {
+      out.error = "node hierarchy deeper than " + std::to_string(kMaxNodeDepth);
+      return false;
+    }
+    for (unsigned i = 0; i < node->mNumMeshes; ++i)
+      if (node->mMeshes[i] < scene.mNumMeshes && scene.mMeshes[node->mMeshes[i]] != nullptr)
+        instanced += scene.mMeshes[node->mMeshes[i]]->mNumFaces;
+    if (instanced > limits.max_triangles) {
+      out.error = "its mesh instances hold more than " + std::to_string(limits.max_triangles) + " triangles" +
+                  (limits.triangle_cap_note.empty() ? "" : " (" + limits.triangle_cap_note + ")");
+      return false;
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) walk.emplace_back(node->mChildren[c], depth + 1);
+  }
   std::vector<Pending> stack{{scene.mRootNode, file_to_output, 0}};
   while (!stack.empty()) {
     const Pending current = stack.back();
@@ -186,7 +245,7 @@ bool collect(const aiScene& scene, const Eigen::Matrix4d& file_to_output, std::s
         out.error = "node '" + std::string(current.node->mName.C_Str()) + "' refers to a missing mesh";
         return false;
       }
-      if (!append_instance(*scene.mMeshes[index], to_output, max_triangles, out)) return false;
+      if (!append_instance(*scene.mMeshes[index], to_output, limits, out)) return false;
     }
     // Reverse order keeps the output in the file's node order (deterministic).
     for (unsigned c = current.node->mNumChildren; c-- > 0;)
@@ -205,6 +264,42 @@ Eigen::Matrix4d file_to_output(MeshUpAxis up_axis, Format format, double metres_
   }
   result.block<3, 3>(0, 0) *= metres_per_unit;
   return result;
+}
+
+// The mesh as bytes for the trip from the import process: vertex count,
+// vertices (3 doubles each), triangle count, triangles (3 u32 each).
+std::string encode(const TriangleMesh& mesh) {
+  std::string bytes;
+  const auto put = [&](const void* data, std::size_t size) {
+    bytes.append(static_cast<const char*>(data), size);
+  };
+  const std::uint64_t vertices = mesh.vertices.size(), triangles = mesh.triangles.size();
+  bytes.reserve(16 + vertices * 24 + triangles * 12);
+  put(&vertices, 8);
+  for (const core::Vec3& v : mesh.vertices) put(v.data(), 24);
+  put(&triangles, 8);
+  for (const auto& t : mesh.triangles) put(t.data(), 12);
+  return bytes;
+}
+
+std::optional<TriangleMesh> decode(std::string_view bytes) {
+  TriangleMesh mesh;
+  std::size_t at = 0;
+  const auto take = [&](void* data, std::size_t size) {
+    if (bytes.size() - at < size) return false;
+    std::memcpy(data, bytes.data() + at, size);
+    at += size;
+    return true;
+  };
+  std::uint64_t vertices = 0, triangles = 0;
+  if (!take(&vertices, 8) || vertices > (bytes.size() - at) / 24) return std::nullopt;
+  mesh.vertices.resize(vertices);
+  for (core::Vec3& v : mesh.vertices) take(v.data(), 24);
+  if (!take(&triangles, 8) || triangles != (bytes.size() - at) / 12 || (bytes.size() - at) % 12 != 0)
+    return std::nullopt;
+  mesh.triangles.resize(triangles);
+  for (auto& t : mesh.triangles) take(t.data(), 12);
+  return mesh;
 }
 
 }  // namespace
@@ -232,34 +327,51 @@ core::Result<TriangleMesh> import_mesh(const fs::path& path, const MeshImportSet
                                std::to_string(settings.max_file_bytes));
   }
 
-  try {
-    Assimp::Importer importer;
-    keep_only_allowed_importers(importer);
-    importer.SetIOHandler(new CappedIoSystem(settings.max_file_bytes));  // the importer owns it
-    const aiScene* scene = importer.ReadFile(
-        name, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-    if (scene == nullptr) {
-      const std::string reason = importer.GetErrorString();
-      return core::bad_input(name, 0, "cannot import mesh: " + (reason.empty() ? "unknown reason" : reason));
-    }
-    if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr)
-      return core::bad_input(name, 0, "cannot import mesh: the file holds no complete scene");
+  auto bytes = core::read_file(path, static_cast<std::size_t>(settings.max_file_bytes));
+  if (!bytes) return std::unexpected(bytes.error());
+  MeshCheckLimits check_limits;
+  check_limits.max_triangles = settings.max_triangles;
+  if (auto checked = check_mesh_file(path, *bytes, check_limits); !checked)
+    return core::bad_input(name, 0, "cannot import mesh: " + checked.error().message);
 
-    Collected collected;
-    if (!collect(*scene, file_to_output(settings.up_axis, allowed->format, settings.metres_per_unit),
-                 settings.max_triangles, collected))
-      return core::bad_input(name, 0, collected.error);
-    if (collected.mesh.triangles.empty()) return core::bad_input(name, 0, "the file holds no triangles");
-    // Our own check of the result, whatever assimp validated.
-    if (const auto reason = validate(collected.mesh)) return core::bad_input(name, 0, *reason);
-    return std::move(collected.mesh);
-  } catch (const std::bad_alloc&) {
-    return core::bad_input(name, 0, "cannot import mesh: out of memory while reading");
-  } catch (const std::exception& e) {
-    return core::bad_input(name, 0, std::string("cannot import mesh: ") + e.what());
-  } catch (...) {
-    return core::bad_input(name, 0, "cannot import mesh: unknown failure in assimp");
+  const CollectLimits limits{settings.max_triangles, settings.triangle_cap_note, settings.max_coordinate};
+  const Eigen::Matrix4d to_output =
+      file_to_output(settings.up_axis, allowed->format, settings.metres_per_unit);
+  const fs::path root = fs::absolute(path, ec).lexically_normal().parent_path();
+  // assimp runs in a child process: whatever it does with the file, this one
+  // gets the mesh or an error.
+  auto reply = core::run_isolated(
+      [&]() -> core::Result<std::string> {
+        Assimp::Importer importer;
+        keep_only_allowed_importers(importer);
+        importer.SetIOHandler(new FolderIoSystem(root, settings.max_file_bytes));  // the importer owns it
+        const aiScene* scene = importer.ReadFile(
+            name, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+        if (scene == nullptr) {
+          const std::string reason = importer.GetErrorString();
+          return core::bad_input(name, 0,
+                                 "cannot import mesh: " + (reason.empty() ? "unknown reason" : reason));
+        }
+        if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr)
+          return core::bad_input(name, 0, "cannot import mesh: the file holds no complete scene");
+        Collected collected;
+        if (!collect(*scene, to_output, limits, collected))
+          return core::bad_input(name, 0, "cannot import mesh: " + collected.error);
+        return encode(collected.mesh);
+      },
+      name);
+  if (!reply) {
+    core::Error error = reply.error();
+    if (!error.message.starts_with("cannot import mesh") && error.code == core::ErrorCode::kBadInput)
+      error.message = "cannot import mesh: the importer " + error.message;
+    return std::unexpected(error);
   }
+  auto mesh = decode(*reply);
+  if (!mesh) return core::fail(core::ErrorCode::kInternal, "garbled mesh from the import process", name);
+  if (mesh->triangles.empty()) return core::bad_input(name, 0, "the file holds no triangles");
+  // Our own check of the result, whatever assimp validated.
+  if (const auto reason = validate(*mesh)) return core::bad_input(name, 0, *reason);
+  return std::move(*mesh);
 }
 
 }  // namespace eugene::scenes

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "core/error.h"
 #include "scenes/shapes.h"
@@ -29,8 +30,13 @@ struct MeshImportSettings {
   // Cap on every file assimp opens (the mesh and any .bin/.mtl it references),
   // checked before reading.
   std::uintmax_t max_file_bytes = std::uintmax_t{256} << 20;
-  // Cap on the triangles of the result, counting every instance of a shared mesh.
-  std::size_t max_triangles = 20'000'000;
+  // Cap on the triangles of the result, counting every instance of a shared
+  // mesh before any is expanded; `triangle_cap_note` is added to the refusal.
+  std::size_t max_triangles = 2'000'000;
+  std::string triangle_cap_note{};
+  // Cap on |coordinate| of every vertex of the result [m]: far beyond any
+  // building, far below where collision arithmetic overflows.
+  double max_coordinate = 1e6;
 };
 
 // All the triangles of the file's node hierarchy, each mesh instance placed by

@@ -3,12 +3,17 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "core/files.h"
 #include "scenes/collision_world.h"
+#include "scenes/mesh_check.h"
 #include "scenes/mesh_import.h"
 #include "scenes/yaml_fields.h"
 
@@ -20,62 +25,105 @@ using core::Result;
 using core::Transform;
 using core::Vec3;
 
-// First pass over the YAML events: bounds node count and depth and refuses
-// aliases before yaml-cpp builds a tree (an alias bomb expands exponentially).
+// First pass over the YAML events: bounds node count and depth, refuses
+// aliases (an alias bomb expands exponentially) and keys given twice in one
+// mapping (yaml-cpp would keep the first silently), before a tree is built.
 class EventGuard : public YAML::EventHandler {
  public:
   explicit EventGuard(const SceneLimits& limits) : limits_(limits) {}
 
   std::string problem;
   int problem_line = 0;
+  int document_line = 0;  // where the last document started, 1-based
 
-  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentStart(const YAML::Mark& mark) override { document_line = mark.line + 1; }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { count(mark); }
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
     flag(mark, "YAML aliases are not allowed in scene files");
   }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
-    count(mark);
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    node(mark, &value);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
-    open(mark);
+    open(mark, false);
   }
-  void OnSequenceEnd() override { --depth_; }
+  void OnSequenceEnd() override { levels_.pop_back(); }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {
-    open(mark);
+    open(mark, true);
   }
-  void OnMapEnd() override { --depth_; }
+  void OnMapEnd() override { levels_.pop_back(); }
 
  private:
+  struct Level {
+    bool map = false;
+    bool key_next = true;             // in a map: the next node is a key
+    std::map<std::string, int> keys;  // in a map: each key's line
+  };
+
   void flag(const YAML::Mark& mark, const std::string& reason) {
     if (problem.empty()) {
       problem = reason;
       problem_line = mark.line + 1;
     }
   }
-  void count(const YAML::Mark& mark) {
+  // Every node: counted, and in a map every other one is a key.
+  void node(const YAML::Mark& mark, const std::string* scalar) {
     if (++nodes_ > limits_.max_nodes)
       flag(mark, "more than " + std::to_string(limits_.max_nodes) + " YAML nodes");
+    if (levels_.empty() || !levels_.back().map) return;
+    Level& level = levels_.back();
+    if (level.key_next && scalar != nullptr) {
+      const auto [it, fresh] = level.keys.emplace(*scalar, mark.line + 1);
+      if (!fresh)
+        flag(mark, "key '" + *scalar + "' is given twice in one mapping (first on line " +
+                       std::to_string(it->second) + ")");
+    }
+    level.key_next = !level.key_next;
   }
-  void open(const YAML::Mark& mark) {
-    count(mark);
-    if (++depth_ > limits_.max_depth)
+  void open(const YAML::Mark& mark, bool map) {
+    node(mark, nullptr);
+    levels_.push_back({map, true, {}});
+    if (levels_.size() > static_cast<std::size_t>(limits_.max_depth))
       flag(mark, "nested deeper than " + std::to_string(limits_.max_depth) + " levels");
   }
 
   const SceneLimits& limits_;
   std::size_t nodes_ = 0;
-  int depth_ = 0;
+  std::vector<Level> levels_;
 };
+
+// The range of every number of the schema (docs/scene-format.md), in SI.
+// Coordinates stay far below where FCL's bounding-volume arithmetic
+// overflows (~1e154), and rates keep trajectories to a bounded frame count.
+constexpr Range kCoordinate{-1e6, 1e6, " m"};
+constexpr Range kSize{1e-6, 1e5, " m"};
+constexpr Range kAngle{-3600.0, 3600.0, " deg"};
+constexpr Range kMeshScale{1e-9, 1e6, ""};
+constexpr Range kFps{1.0, 240.0, " frames/s"};
+constexpr Range kActorRadius{0.05, 5.0, " m"};
+constexpr Range kActorHeight{0.3, 5.0, " m"};
+constexpr Range kSpeed{0.05, 10.0, " m/s"};
+constexpr Range kAcceleration{0.05, 50.0, " m/s^2"};
+constexpr Range kTurnRate{1.0, 3600.0, " deg/s"};
+constexpr Range kTurnAcceleration{1.0, 36000.0, " deg/s^2"};
+constexpr Range kTimeBudget{0.01, 86400.0, " s"};
+constexpr Range kResolution{0.001, 0.5, " m"};
+constexpr Range kFov{1.0, 170.0, " deg"};
+constexpr std::size_t kMaxActors = 16;
+// All meshes of a scene together: FCL's bounding-volume trees take some
+// 700 bytes a triangle, so this keeps a scene within about 1.5 GB.
+constexpr std::size_t kMaxSceneTriangles = 2'000'000;
 
 struct Loader {
   YamlContext context;
   fs::path base_dir;
   std::vector<fs::path> search_path;
   double metres_per_unit = 1.0;
+  std::size_t triangles = 0;  // in the meshes read so far
 };
 
 Result<Transform> read_pose(Loader& loader, Fields& parent, const std::string& key, bool required) {
@@ -86,17 +134,17 @@ Result<Transform> read_pose(Loader& loader, Fields& parent, const std::string& k
   }
   auto fields = parent.map(key);
   if (!fields) return std::unexpected(fields.error());
-  auto position = fields->numbers("position", 3);
+  auto position = fields->numbers("position", 3, kCoordinate, loader.metres_per_unit);
   if (!position) return std::unexpected(position.error());
   std::vector<double> rpy{0.0, 0.0, 0.0};
   if (fields->has("rpy")) {
-    auto angles = fields->numbers("rpy", 3);
+    auto angles = fields->numbers("rpy", 3, kAngle);
     if (!angles) return std::unexpected(angles.error());
     rpy = *angles;
   }
   if (auto done = fields->finish(); !done) return std::unexpected(done.error());
   Transform pose = Transform::Identity();
-  pose.translation() = Vec3((*position)[0], (*position)[1], (*position)[2]) * loader.metres_per_unit;
+  pose.translation() = Vec3((*position)[0], (*position)[1], (*position)[2]);
   // Roll about X, then pitch about Y, then yaw about Z, all in the world frame.
   pose.linear() = (Eigen::AngleAxisd(core::deg_to_rad(rpy[2]), Vec3::UnitZ()) *
                    Eigen::AngleAxisd(core::deg_to_rad(rpy[1]), Vec3::UnitY()) *
@@ -105,22 +153,55 @@ Result<Transform> read_pose(Loader& loader, Fields& parent, const std::string& k
   return pose;
 }
 
+// Whether `path` (absolute, normal) lies in `dir` or below it, lexically.
+bool lies_in(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path root = fs::absolute(dir, ec).lexically_normal();
+  const auto [r, p] = std::mismatch(root.begin(), root.end(), path.begin(), path.end());
+  return !ec && (r == root.end() || (std::next(r) == root.end() && r->empty()));
+}
+
+// An existing file, or why not; never throws (a symbolic-link loop is a reason).
+std::string file_problem(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) return ec.message();
+  if (!fs::exists(status)) return "does not exist";
+  if (!fs::is_regular_file(status)) return "is not a regular file";
+  return {};
+}
+
+// Mesh paths stay inside the scene file's folder tree or a search-path
+// folder: a scene (perhaps someone else's) names meshes, not arbitrary files.
 Result<fs::path> resolve_mesh_path(const Loader& loader, const Fields& fields, const std::string& key,
                                    const std::string& uri) {
   for (const std::string scheme : {"package://", "model://"}) {
     if (!uri.starts_with(scheme)) continue;
     const std::string rest = uri.substr(scheme.size());
+    if (!reference_inside(rest)) return fields.error(key, "'" + uri + "' leaves the search path");
     for (const fs::path& dir : loader.search_path) {
       const fs::path candidate = dir / rest;
-      if (fs::exists(candidate)) return candidate;
+      const std::string problem = file_problem(candidate);
+      if (problem.empty()) return candidate;
+      if (problem != "does not exist") return fields.error(key, "'" + candidate.string() + "' " + problem);
     }
     return fields.error(key, "'" + uri + "' not found in the search path (" +
                                  std::to_string(loader.search_path.size()) + " folders)");
   }
   if (uri.find("://") != std::string::npos)
     return fields.error(key, "unsupported URI scheme in '" + uri + "'");
-  const fs::path path = fs::path(uri).is_absolute() ? fs::path(uri) : loader.base_dir / uri;
-  if (!fs::exists(path)) return fields.error(key, "mesh file '" + path.string() + "' does not exist");
+  std::error_code ec;
+  const fs::path path = fs::absolute(fs::path(uri).is_absolute() ? fs::path(uri) : loader.base_dir / uri, ec)
+                            .lexically_normal();
+  bool inside = lies_in(path, loader.base_dir);
+  for (const fs::path& dir : loader.search_path) inside = inside || lies_in(path, dir);
+  if (!inside) {
+    return fields.error(key, "mesh file '" + uri +
+                                 "' lies outside the scene's folder and the search path (add its folder to "
+                                 "search_path)");
+  }
+  if (const std::string problem = file_problem(path); !problem.empty())
+    return fields.error(key, "mesh file '" + path.string() + "' " + problem);
   return path;
 }
 
@@ -129,7 +210,7 @@ Result<Shape> read_mesh(Loader& loader, Fields& fields) {
   if (!file) return std::unexpected(file.error());
   auto path = resolve_mesh_path(loader, fields, "file", *file);
   if (!path) return std::unexpected(path.error());
-  auto scale = fields.positive("scale", 1.0);
+  auto scale = fields.number("scale", kMeshScale, 1.0, 1.0);
   if (!scale) return std::unexpected(scale.error());
   auto up = fields.text("up", "auto");
   if (!up) return std::unexpected(up.error());
@@ -142,11 +223,13 @@ Result<Shape> read_mesh(Loader& loader, Fields& fields) {
     return fields.error("up", "expected auto, y or z");
   }
   settings.metres_per_unit = *scale;
+  settings.max_coordinate = kCoordinate.max;
+  settings.max_triangles = std::min(settings.max_triangles, kMaxSceneTriangles - loader.triangles);
   if (auto done = fields.finish(); !done) return std::unexpected(done.error());
+  settings.triangle_cap_note = "a scene's meshes may hold " + std::to_string(kMaxSceneTriangles) + " in all";
   auto mesh = import_mesh(*path, settings);
-  if (!mesh) {
-    return fields.error("file", mesh.error().message);
-  }
+  if (!mesh) return fields.error("file", "'" + path->string() + "': " + mesh.error().message);
+  loader.triangles += mesh->triangles.size();
   return Shape(std::move(*mesh));
 }
 
@@ -169,25 +252,22 @@ Result<Shape> read_shape(Loader& loader, Fields& fields) {
   if (kind == "mesh") {
     return read_mesh(loader, f);
   } else if (kind == "box") {
-    auto size = f.numbers("size", 3);
+    auto size = f.numbers("size", 3, kSize, unit);
     if (!size) return std::unexpected(size.error());
-    for (double side : *size) {
-      if (!(side > 0)) return f.error("size", "sides must be positive");
-    }
-    shape = Box{0.5 * unit * Vec3((*size)[0], (*size)[1], (*size)[2])};
+    shape = Box{0.5 * Vec3((*size)[0], (*size)[1], (*size)[2])};
   } else {
-    auto radius = f.positive("radius");
+    auto radius = f.number("radius", kSize, unit);
     if (!radius) return std::unexpected(radius.error());
     if (kind == "sphere") {
-      shape = Sphere{*radius * unit};
+      shape = Sphere{*radius};
     } else if (kind == "cylinder") {
-      auto height = f.positive("height");
+      auto height = f.number("height", kSize, unit);
       if (!height) return std::unexpected(height.error());
-      shape = Cylinder{*radius * unit, *height * unit};
+      shape = Cylinder{*radius, *height};
     } else {
-      auto length = f.positive("length");
+      auto length = f.number("length", kSize, unit);
       if (!length) return std::unexpected(length.error());
-      shape = Capsule{*radius * unit, *length * unit};
+      shape = Capsule{*radius, *length};
     }
   }
   if (auto done = f.finish(); !done) return std::unexpected(done.error());
@@ -212,10 +292,17 @@ Result<Body> read_body(Loader& loader, const YAML::Node& node, const std::string
 }
 
 Result<PlanarPose> read_planar(Loader& loader, Fields& fields, const std::string& key) {
-  auto values = fields.numbers(key, 3);
+  // x and y in the file's length unit, the heading in degrees whatever it is.
+  constexpr Range kFinite{-std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), ""};
+  auto values = fields.numbers(key, 3, kFinite);
   if (!values) return std::unexpected(values.error());
-  return PlanarPose{(*values)[0] * loader.metres_per_unit, (*values)[1] * loader.metres_per_unit,
-                    core::wrap_angle(core::deg_to_rad((*values)[2]))};
+  const double x = (*values)[0] * loader.metres_per_unit, y = (*values)[1] * loader.metres_per_unit;
+  const double heading = (*values)[2];
+  if (!(std::abs(x) <= kCoordinate.max && std::abs(y) <= kCoordinate.max))
+    return fields.error(key, "x and y must be within -1e+06 .. 1e+06 m");
+  if (!(std::abs(heading) <= kAngle.max))
+    return fields.error(key, "the heading must be within -3600 .. 3600 deg");
+  return PlanarPose{x, y, core::wrap_angle(core::deg_to_rad(heading))};
 }
 
 Result<Actor> read_actor(Loader& loader, const YAML::Node& node, const std::string& path) {
@@ -233,29 +320,32 @@ Result<Actor> read_actor(Loader& loader, const YAML::Node& node, const std::stri
   if (*kind != "human") return fields->error("kind", "'" + *kind + "' is not supported (human)");
   auto library = fields->text("motion_library");
   if (!library) return std::unexpected(library.error());
-  actor.motion_library = fs::weakly_canonical(loader.base_dir / *library);
-  if (!fs::is_directory(actor.motion_library)) {
+  std::error_code ec;
+  actor.motion_library = fs::weakly_canonical(loader.base_dir / *library, ec);
+  if (ec) return fields->error("motion_library", "folder '" + *library + "': " + ec.message());
+  if (!fs::is_directory(actor.motion_library, ec)) {
     return fields->error("motion_library", "folder '" + actor.motion_library.string() + "' does not exist");
   }
   const double unit = loader.metres_per_unit;
-  auto radius = fields->positive("radius", actor.radius / unit);
-  auto height = fields->positive("height", actor.height / unit);
+  auto radius = fields->number("radius", kActorRadius, unit, actor.radius);
+  auto height = fields->number("height", kActorHeight, unit, actor.height);
   if (!radius) return std::unexpected(radius.error());
   if (!height) return std::unexpected(height.error());
-  actor.radius = *radius * unit;
-  actor.height = *height * unit;
+  actor.radius = *radius;
+  actor.height = *height;
   if (fields->has("limits")) {
     auto limits = fields->map("limits");
     if (!limits) return std::unexpected(limits.error());
     ActorLimits& l = actor.limits;
-    auto speed = limits->positive("max_speed", l.max_speed / unit);
-    auto accel = limits->positive("max_acceleration", l.max_acceleration / unit);
-    auto turn = limits->positive("max_turn_rate", core::rad_to_deg(l.max_turn_rate));
-    auto turn_accel = limits->positive("max_turn_acceleration", core::rad_to_deg(l.max_turn_acceleration));
+    auto speed = limits->number("max_speed", kSpeed, unit, l.max_speed);
+    auto accel = limits->number("max_acceleration", kAcceleration, unit, l.max_acceleration);
+    auto turn = limits->number("max_turn_rate", kTurnRate, 1.0, core::rad_to_deg(l.max_turn_rate));
+    auto turn_accel = limits->number("max_turn_acceleration", kTurnAcceleration, 1.0,
+                                     core::rad_to_deg(l.max_turn_acceleration));
     for (const auto* value : {&speed, &accel, &turn, &turn_accel}) {
       if (!*value) return std::unexpected(value->error());
     }
-    l = ActorLimits{*speed * unit, *accel * unit, core::deg_to_rad(*turn), core::deg_to_rad(*turn_accel)};
+    l = ActorLimits{*speed, *accel, core::deg_to_rad(*turn), core::deg_to_rad(*turn_accel)};
     if (auto done = limits->finish(); !done) return std::unexpected(done.error());
   }
   auto start = read_planar(loader, *fields, "start");
@@ -344,15 +434,15 @@ Result<CarriedObject> read_object(Loader& loader, Fields& top, const std::vector
   return object;
 }
 
-Result<PlanningSettings> read_planning(Fields& top) {
+Result<PlanningSettings> read_planning(Fields& top, double metres_per_unit) {
   PlanningSettings settings;
   if (!top.has("planning")) return settings;
   auto fields = top.map("planning");
   if (!fields) return std::unexpected(fields.error());
   auto stop_after = fields->integer("stop_after", 1, 1'000'000, settings.stop_after);
   auto max_nodes = fields->integer("max_nodes", 2, 1'000'000, settings.max_nodes);
-  auto budget = fields->positive("time_budget", settings.time_budget);
-  auto resolution = fields->positive("resolution", settings.resolution);
+  auto budget = fields->number("time_budget", kTimeBudget, 1.0, settings.time_budget);
+  auto resolution = fields->number("resolution", kResolution, metres_per_unit, settings.resolution);
   auto tries = fields->integer("max_tries", 1, 1000, settings.max_tries);
   if (!stop_after) return std::unexpected(stop_after.error());
   if (!max_nodes) return std::unexpected(max_nodes.error());
@@ -374,14 +464,13 @@ Result<void> read_cameras(Loader& loader, Fields& top, Scene& scene) {
     if (!fields) return std::unexpected(fields.error());
     Camera camera;
     auto name = fields->text("name");
-    auto eye = fields->numbers("eye", 3);
-    auto target = fields->numbers("target", 3);
-    auto fov = fields->positive("fov", 50.0);
+    auto eye = fields->numbers("eye", 3, kCoordinate, loader.metres_per_unit);
+    auto target = fields->numbers("target", 3, kCoordinate, loader.metres_per_unit);
+    auto fov = fields->number("fov", kFov, 1.0, 50.0);
     if (!name) return std::unexpected(name.error());
     if (!eye) return std::unexpected(eye.error());
     if (!target) return std::unexpected(target.error());
     if (!fov) return std::unexpected(fov.error());
-    if (*fov >= 170.0) return fields->error("fov", "must be below 170 degrees");
     // Exports hold cameras as nodes named after them, beside every other node.
     const auto taken = [&](const std::string& n) {
       if (n == "environment" || n == scene.name || n.find(':') != std::string::npos) return true;
@@ -397,8 +486,8 @@ Result<void> read_cameras(Loader& loader, Fields& top, Scene& scene) {
       return fields->error("name",
                            "'" + *name + "' is taken (by another node of the export) or contains ':'");
     camera.name = *name;
-    camera.eye = Vec3((*eye)[0], (*eye)[1], (*eye)[2]) * loader.metres_per_unit;
-    camera.target = Vec3((*target)[0], (*target)[1], (*target)[2]) * loader.metres_per_unit;
+    camera.eye = Vec3((*eye)[0], (*eye)[1], (*eye)[2]);
+    camera.target = Vec3((*target)[0], (*target)[1], (*target)[2]);
     if ((camera.target - camera.eye).norm() < 1e-6)
       return fields->error("target", "is the eye: nothing to look at");
     camera.fov = core::deg_to_rad(*fov);
@@ -474,9 +563,8 @@ Result<Scene> read_scene(Loader& loader, const YAML::Node& root, const fs::path&
   const auto unit = kUnits.find(*units);
   if (unit == kUnits.end()) return top->error("units", "expected m, cm or mm");
   loader.metres_per_unit = unit->second;
-  auto fps = top->positive("fps", 30.0);
+  auto fps = top->number("fps", kFps, 1.0, 30.0);
   if (!fps) return std::unexpected(fps.error());
-  if (*fps > 240) return top->error("fps", "must be at most 240");
   scene.fps = *fps;
   auto seed = top->integer("seed", 0, (1L << 53), 1);
   if (!seed) return std::unexpected(seed.error());
@@ -500,6 +588,8 @@ Result<Scene> read_scene(Loader& loader, const YAML::Node& root, const fs::path&
   if (!actors || !actors.IsSequence() || actors.size() == 0) {
     return top->error("actors", "expected a non-empty list of actors");
   }
+  if (actors.size() > kMaxActors)
+    return top->error("actors", "more than " + std::to_string(kMaxActors) + " actors");
   for (std::size_t i = 0; i < actors.size(); ++i) {
     auto actor = read_actor(loader, actors[i], "actors[" + std::to_string(i) + "]");
     if (!actor) return std::unexpected(actor.error());
@@ -514,7 +604,7 @@ Result<Scene> read_scene(Loader& loader, const YAML::Node& root, const fs::path&
   auto object = read_object(loader, *top, scene.actors);
   if (!object) return std::unexpected(object.error());
   scene.object = std::move(*object);
-  auto planning = read_planning(*top);
+  auto planning = read_planning(*top, loader.metres_per_unit);
   if (!planning) return std::unexpected(planning.error());
   scene.planning = *planning;
   if (auto ok = read_cameras(loader, *top, scene); !ok) return std::unexpected(ok.error());
@@ -530,7 +620,10 @@ Result<Scene> parse_scene(std::string_view yaml, const fs::path& file, const Sce
   loader.context.file = file.string();
   loader.base_dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   if (yaml.size() > options.limits.max_file_bytes) {
-    return core::bad_input(loader.context.file, 0,
+    // The line the limit falls on, so a user sees where the file grows too large.
+    const auto line =
+        1 + std::count(yaml.begin(), yaml.begin() + static_cast<long>(options.limits.max_file_bytes), '\n');
+    return core::bad_input(loader.context.file, static_cast<int>(line),
                            "file over " + std::to_string(options.limits.max_file_bytes) + " bytes");
   }
   try {
@@ -541,12 +634,13 @@ Result<Scene> parse_scene(std::string_view yaml, const fs::path& file, const Sce
       EventGuard guard(options.limits);
       int documents = 0;
       while (parser.HandleNextDocument(guard)) {
-        if (++documents > 1) return core::bad_input(loader.context.file, 0, "more than one YAML document");
+        if (++documents > 1)
+          return core::bad_input(loader.context.file, guard.document_line, "more than one YAML document");
         if (!guard.problem.empty()) break;
       }
       if (!guard.problem.empty())
         return core::bad_input(loader.context.file, guard.problem_line, guard.problem);
-      if (documents == 0) return core::bad_input(loader.context.file, 0, "empty scene file");
+      if (documents == 0) return core::bad_input(loader.context.file, 1, "empty scene file");
     }
     const YAML::Node root = YAML::Load(text);
     return read_scene(loader, root, file, options);
@@ -556,7 +650,8 @@ Result<Scene> parse_scene(std::string_view yaml, const fs::path& file, const Sce
 }
 
 Result<Scene> load_scene(const fs::path& file, const SceneLoadOptions& options) {
-  auto text = core::read_file(file, options.limits.max_file_bytes);
+  // The head only: parse_scene says on which line an oversized file passes the limit.
+  auto text = core::read_file_head(file, options.limits.max_file_bytes);
   if (!text) return std::unexpected(text.error());
   return parse_scene(*text, file, options);
 }

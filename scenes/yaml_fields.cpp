@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 
 namespace eugene::scenes {
 
@@ -26,6 +28,48 @@ core::Result<double> scalar_number(const YamlContext& context, const YAML::Node&
   if (!std::isfinite(value)) return key_error(context, node, key, "'" + text + "' is not finite");
   return value;
 }
+
+std::string text_problem(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) return "holds a control character (byte " + std::to_string(c) + ")";
+    // Lead byte: how many continuation bytes follow, and the smallest code
+    // point it may encode (longer forms of smaller ones are invalid).
+    int more = 0;
+    std::uint32_t code = 0, least = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xe0) == 0xc0) {
+      more = 1, code = c & 0x1f, least = 0x80;
+    } else if ((c & 0xf0) == 0xe0) {
+      more = 2, code = c & 0x0f, least = 0x800;
+    } else if ((c & 0xf8) == 0xf0) {
+      more = 3, code = c & 0x07, least = 0x10000;
+    } else {
+      return "is not valid UTF-8";
+    }
+    if (i + more >= text.size()) return "is not valid UTF-8";
+    for (int k = 1; k <= more; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xc0) != 0x80) return "is not valid UTF-8";
+      code = (code << 6) | (next & 0x3f);
+    }
+    if (code < least || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return "is not valid UTF-8";
+    i += static_cast<std::size_t>(more) + 1;
+  }
+  return {};
+}
+
+namespace {
+
+std::string bound(double value, const char* unit) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%g%s", value, unit);
+  return text;
+}
+
+}  // namespace
 
 // Const access: yaml-cpp's non-const operator[] may insert the key it looks for.
 YAML::Node Fields::lookup(const std::string& key) const {
@@ -65,26 +109,44 @@ core::Result<std::string> Fields::text(const std::string& key, std::optional<std
     return error(key, "missing required field");
   }
   if (!value.IsScalar()) return error(key, "expected a string");
+  if (const std::string why = text_problem(value.Scalar()); !why.empty()) return error(key, why);
   return value.Scalar();
 }
 
-core::Result<double> Fields::number(const std::string& key, std::optional<double> fallback) {
+namespace {
+
+core::Result<double> in_range(const YamlContext& context, const YAML::Node& node, const std::string& key,
+                              const Range& range, double scale) {
+  auto value = scalar_number(context, node, key);
+  if (!value) return value;
+  const double scaled = *value * scale;
+  if (!(scaled >= range.min && scaled <= range.max)) {
+    return key_error(context, node, key,
+                     "is " + bound(scaled, "") + ", outside " + bound(range.min, "") + " .. " +
+                         bound(range.max, range.unit));
+  }
+  return scaled;
+}
+
+}  // namespace
+
+core::Result<double> Fields::number(const std::string& key, const Range& range, double scale,
+                                    std::optional<double> fallback) {
   const YAML::Node value = take(key);
   if (!value) {
     if (fallback) return *fallback;
     return error(key, "missing required field");
   }
-  return scalar_number(*context_, value, path(key));
-}
-
-core::Result<double> Fields::positive(const std::string& key, std::optional<double> fallback) {
-  auto value = number(key, fallback);
-  if (value && !(*value > 0.0)) return error(key, "must be positive");
-  return value;
+  return in_range(*context_, value, path(key), range, scale);
 }
 
 core::Result<long> Fields::integer(const std::string& key, long min, long max, std::optional<long> fallback) {
-  auto value = number(key, fallback ? std::optional<double>(static_cast<double>(*fallback)) : std::nullopt);
+  const YAML::Node node = take(key);
+  if (!node) {
+    if (fallback) return *fallback;
+    return error(key, "missing required field");
+  }
+  auto value = scalar_number(*context_, node, path(key));
   if (!value) return std::unexpected(value.error());
   if (*value != std::floor(*value)) return error(key, "expected a whole number");
   if (*value < static_cast<double>(min) || *value > static_cast<double>(max)) {
@@ -93,7 +155,8 @@ core::Result<long> Fields::integer(const std::string& key, long min, long max, s
   return static_cast<long>(*value);
 }
 
-core::Result<std::vector<double>> Fields::numbers(const std::string& key, std::size_t count) {
+core::Result<std::vector<double>> Fields::numbers(const std::string& key, std::size_t count,
+                                                  const Range& range, double scale) {
   const YAML::Node value = take(key);
   if (!value) return error(key, "missing required field");
   if (!value.IsSequence() || value.size() != count) {
@@ -101,7 +164,7 @@ core::Result<std::vector<double>> Fields::numbers(const std::string& key, std::s
   }
   std::vector<double> result;
   for (std::size_t i = 0; i < count; ++i) {
-    auto item = scalar_number(*context_, value[i], path(key));
+    auto item = in_range(*context_, value[i], path(key), range, scale);
     if (!item) return std::unexpected(item.error());
     result.push_back(*item);
   }

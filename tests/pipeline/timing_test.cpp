@@ -138,5 +138,25 @@ TEST(Timing, BadSettingsAndLimitsAreRefused) {
   EXPECT_EQ(time_path(PlannedPath{}, scene, TimingSettings{}).error().code, core::ErrorCode::kBadInput);
 }
 
+// However slow the actors, a trajectory has at most kMaxTrajectoryFrames: a
+// longer one is refused naming the scene and the slowest actor, never
+// allocated.
+TEST(Timing, AMotionLongerThanTheFrameCapIsRefused) {
+  auto scene = testing::load_test_scene(testing::narrow_doors_yaml(1), "timing_cap");
+  const PlannedPath path = single_piece(scene, {-5, 0, 0}, {0, 0, 0});
+  TimingSettings settings;
+  settings.fps = 240.0;
+  scene.actors[0].limits.max_speed = 0.05;  // 5 m in 100 s: 24,000 frames, within the cap
+  ASSERT_TRUE(time_path(path, scene, settings));
+  scene.actors[0].limits.max_speed = 0.02;  // 250 s: 60,000 frames
+  auto refused = time_path(path, scene, settings);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().code, core::ErrorCode::kBadInput);
+  EXPECT_EQ(refused.error().file, scene.file.string());
+  EXPECT_EQ(refused.error().line, scene.actors[0].line);
+  EXPECT_NE(refused.error().message.find("frames at 240 fps, over the cap of 36000"), std::string::npos)
+      << refused.error().what();
+}
+
 }  // namespace
 }  // namespace eugene::pipeline

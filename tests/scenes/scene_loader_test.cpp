@@ -103,7 +103,7 @@ TEST_F(SceneLoader, WrongTypesMissingFieldsAndNonFiniteNumbers) {
   expect_error(with("fps: 30", "fps: 1e400"), 5, "fps: '1e400' is out of range");
   expect_error(with("seed: 7", "seed: 7.5"), 6, "seed: expected a whole number");
   expect_error(with("    start: [-3, 0, 0]\n", ""), 24, "actors[0].start: missing required field");
-  expect_error(with("radius: 0.3", "radius: -0.3"), 27, "actors[0].radius: must be positive");
+  expect_error(with("radius: 0.3", "radius: -0.3"), 27, "actors[0].radius: is -0.3, outside 0.05 .. 5 m");
   expect_error(with("size: [0.4, 0.3, 0.02]", "size: [0.4, 0.3]"), 35,
                "object.parts[0].box.size: expected a list of 3");
   expect_error(with("hand: right", "hand: third"), 41, "object.grasps[1].hand: expected left or right");
