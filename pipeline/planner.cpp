@@ -50,8 +50,14 @@ struct Planner::Impl {
   Roadmap roadmap;
   std::uint64_t key = 0;
   int start_node = -1, goal_node = -1;
+  // A roadmap file is trusted for nothing but what it saves: every edge a
+  // path of a loaded roadmap uses is steered and checked again, once.
+  bool from_file = false;
+  Forbidden verified{}, invalid{};
 
   PlannedPath path_of(const std::vector<int>& nodes) const;
+  // The roadmap without the edges that failed re-checking, for saving.
+  Roadmap trusted_roadmap() const;
   // A cheaper path over the same ends: random waypoint pairs whose direct
   // local path is valid replace the stretch between them.
   PlannedPath shortcut(PlannedPath path, const Forbidden& forbidden, core::Rng& rng);
@@ -72,6 +78,15 @@ PlannedPath Planner::Impl::path_of(const std::vector<int>& nodes) const {
     path.pieces.push_back(std::move(*piece));
   }
   return path;
+}
+
+Roadmap Planner::Impl::trusted_roadmap() const {
+  if (invalid.empty()) return roadmap;
+  Roadmap kept;
+  for (const Node& node : roadmap.nodes()) kept.add_node(node.q, node.kind);
+  for (const Edge& edge : roadmap.edges())
+    if (!invalid.contains({edge.from, edge.to})) kept.add_edge(edge.from, edge.to, edge.cost);
+  return kept;
 }
 
 PlannedPath Planner::Impl::shortcut(PlannedPath path, const Forbidden& forbidden, core::Rng& rng) {
@@ -108,7 +123,30 @@ void Planner::Impl::search(PlanOutcome& outcome, const Forbidden& forbidden) {
     return cost_lower_bound(roadmap.nodes()[node].q, goal, learn.path, model.object_radius());
   };
   auto t0 = Clock::now();
-  const auto nodes = pipeline::search(roadmap, start_node, goal_node, forbidden, heuristic);
+  std::optional<std::vector<int>> nodes;
+  for (;;) {
+    Forbidden avoided = forbidden;
+    avoided.insert(invalid.begin(), invalid.end());
+    nodes = pipeline::search(roadmap, start_node, goal_node, avoided, heuristic);
+    if (!nodes || !from_file) break;
+    bool clean = true;
+    for (std::size_t i = 0; i + 1 < nodes->size(); ++i) {
+      const std::pair<int, int> edge{(*nodes)[i], (*nodes)[i + 1]};
+      if (verified.contains(edge)) continue;
+      const Configuration& from = roadmap.nodes()[edge.first].q;
+      const Configuration& to = roadmap.nodes()[edge.second].q;
+      auto piece = LocalPath::steer(from, to, learn.path, model.object_radius());
+      // path_valid samples the interior; the ends are the file's nodes, checked here.
+      const auto free = [&](const Configuration& q) { return !model.link_break(q) && !model.collision(q); };
+      if (piece && free(from) && free(to) && path_valid(model, *piece, learn.path.resolution)) {
+        verified.insert(edge);
+      } else {
+        invalid.insert(edge);
+        clean = false;
+      }
+    }
+    if (clean) break;
+  }
   outcome.timings.query = seconds_since(t0);
   outcome.roadmap = roadmap.stats();
   if (!nodes) {
@@ -195,6 +233,7 @@ core::Result<PlanOutcome> Planner::plan() {
   if (!m.settings.roadmap_file.empty()) {
     LoadedRoadmap file = load_roadmap(m.settings.roadmap_file, m.key, m.model.actor_count());
     loaded = file.roadmap.has_value();
+    m.from_file = loaded;
     if (loaded) m.roadmap = std::move(*file.roadmap);
     outcome.roadmap_note = loaded ? "loaded" : file.note;
   } else {
@@ -236,8 +275,12 @@ core::Result<PlanOutcome> Planner::plan() {
   m.search(outcome, {});
   if (!outcome.found)
     outcome.reason += "; learning stopped at " + std::string(stop_name(outcome.learning.stop));
+  if (!m.invalid.empty()) {
+    outcome.roadmap_note += "; " + std::to_string(m.invalid.size()) +
+                            " of its edges failed re-checking (collision or link) and were dropped";
+  }
   if (!m.settings.roadmap_file.empty()) {
-    if (auto saved = save_roadmap(m.settings.roadmap_file, m.roadmap, m.key); !saved) {
+    if (auto saved = save_roadmap(m.settings.roadmap_file, m.trusted_roadmap(), m.key); !saved) {
       return std::unexpected(saved.error());
     }
   }
