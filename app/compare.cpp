@@ -2,6 +2,7 @@
 // users' own golden tests.
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "app/args.h"
@@ -11,9 +12,11 @@
 namespace eugene::app {
 namespace {
 
-// Every unusable picture is bad input data (65), missing ones included: the
-// caller's golden test is what is broken.
+// An unreadable picture is bad input data (65), a missing one a missing input (66).
 core::Result<exporters::Image> read_picture(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    return core::fail(core::ErrorCode::kMissingInput, "no such file", path);
   auto image = exporters::read_png(path);
   if (!image) {
     core::Error error = image.error();

@@ -55,6 +55,8 @@ core::Result<int> run_locomotion(const Argv& argv) {
   if (const auto text = args->value("--fps")) {
     auto value = parse_number("--fps", *text);
     if (!value) return std::unexpected(value.error());
+    if (!(*value >= 1.0 && *value <= 240.0))
+      return core::fail(core::ErrorCode::kUsage, "--fps must be within 1 .. 240 frames/s, got " + *text);
     fps = *value;
   }
   auto trajectory = mocap::read_path_spec(*path_spec, fps);

@@ -1,5 +1,6 @@
 // eugene: the command line of the Eugene animation pipeline.
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -9,29 +10,59 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: eugene COMMAND [ARGS]
+constexpr const char* kHeader = R"(usage: eugene COMMAND [ARGS]   (eugene COMMAND --help: that command alone)
 
 Commands:
-  mocap inspect FILE|DIR [--json] [-o FILE] [--unit M] [--up X|Y|Z] [--roles FILE]
+)";
+
+constexpr const char* kFooter = R"(  --help       this text
+  --version    the version
+
+Output files are written whole (temporary name, then rename). An output that
+would replace a folder, a device, a pipe, a symbolic link or one of the
+command's inputs is refused before any work (64 or 73); --roadmap only ever
+replaces a roadmap file of Eugene's (or an empty file).
+
+Exit status: 0 ok, 1 some batch jobs failed, 64 usage, 65 bad input data,
+66 input file missing, 70 internal error, 73 cannot write output.
+Errors are one line on stderr: FILE:LINE: reason.
+)";
+
+struct Command {
+  std::vector<std::string> words;
+  eugene::core::Result<int> (*run)(const eugene::app::Argv&);
+  const char* usage;  // its part of the help, synopsis first
+};
+
+const Command kCommands[] = {
+    {{"mocap", "inspect"},
+     eugene::app::run_mocap_inspect,
+     R"(  mocap inspect FILE|DIR [--json] [-o FILE] [--unit M] [--up X|Y|Z] [--roles FILE]
         Per clip: skeleton summary, unit and up-axis decisions, frames, fps,
         and the gait cycles found (v [m/s], omega [rad/s], duration [s]).
         --unit M     metres per file unit, instead of guessing it
         --up AXIS    the file's up axis, instead of guessing it
         --roles FILE joint-role mapping (role: JointName per line)
         --json       machine-readable output; -o writes it to FILE atomically
-
-  mocap space DIR [--png FILE] [--trace PATH_SPEC] [--labels none|id|label]
+)"},
+    {{"mocap", "space"},
+     eugene::app::run_mocap_space,
+     R"(  mocap space DIR [--png FILE] [--trace PATH_SPEC] [--labels none|id|label]
                   [--size WxH] [--no-mirror]
         The motion library's velocity space: every gait cycle as a point
         (v, omega), its Delaunay triangulation and hull; --png draws it, with
         the (v, omega) a path specification asks for as a trace.
-
-  locomotion --library DIR --path PATH_SPEC [--fps N] -o OUT.bvh [--report FILE.json]
+)"},
+    {{"locomotion"},
+     eugene::app::run_locomotion,
+     R"(  locomotion --library DIR --path PATH_SPEC [--fps N] -o OUT.bvh [--report FILE.json]
         The locomotion controller following a path specification (segments
         straight/arc/scurve/waypoint, see mocap/path_spec.h); prints foot skate,
         path error, contact height and continuity; --report writes them as JSON.
-
-  plan SCENE [--roadmap FILE] [--search-path DIRS] [--time-budget S] [--seed N]
+)"},
+    {{"plan"},
+     eugene::app::run_plan,
+     R"(  plan SCENE [--roadmap FILE] [--search-path DIRS] [--time-budget S] [--seed N]
        -o PLAN.json [--png TOP.png]
         The planning stage: a Visibility PRM roadmap of the reduced model
         (learnt, or loaded from --roadmap FILE when it matches the scene, and
@@ -40,8 +71,10 @@ Commands:
         a built-in scene name (mariachi). DIRS: folders for package:// and
         model:// meshes, separated by ':'. --png draws a top view. Exit 1
         when there is no path (PLAN.json says why).
-
-  animate [SCENE] -o DIR [--format glb,fbx,bvh] [--roadmap FILE]
+)"},
+    {{"animate"},
+     eugene::app::run_animate,
+     R"(  animate [SCENE] -o DIR [--format glb,fbx,bvh] [--roadmap FILE]
           [--search-path DIRS] [--time-budget S] [--seed N] [--quiet]
           [--json-progress] [--full-roadmap]
         The whole pipeline: plan, trajectory, locomotion, arms on the
@@ -65,8 +98,10 @@ Commands:
         path is the same whatever the budget, as long as learning ends
         before it (start and goal connected). --seed N replaces the scene's
         seed (every random draw derives from it).
-
-  render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME [--scene SCENE]
+)"},
+    {{"render"},
+     eugene::app::run_render,
+     R"(  render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME [--scene SCENE]
          | --eye x,y,z --target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]
         Frames of an exported scene (INPUT: a .glb/.gltf, or an animate DIR
         holding scene.glb) drawn offscreen with OpenGL over EGL (Mesa llvmpipe
@@ -76,51 +111,43 @@ Commands:
         scene file, the given eye and target [m, world, Z up], or (default,
         --camera auto) framed around everything drawn. --video also writes an MP4 (mp4v) through
         OpenCV. The same input gives byte-identical PNGs.
-
-  compare A.png B.png [--diff DIFF.png]
+)"},
+    {{"compare"},
+     eugene::app::run_compare,
+     R"(  compare A.png B.png [--diff DIFF.png]
         Golden-frame figures: the share of pixels differing by more than
         4/255 in any channel, the largest difference, SSIM of luma. Fails
         (exit 1) when over 1 % of pixels differ, any pixel by over 26/255, or
-        SSIM < 0.99; exit 65 when a picture is unreadable or sizes differ.
-
-  --help       this text
-  --version    the version
-
-Output files are written whole (temporary name, then rename). An output that
-would replace a folder, a device, a pipe, a symbolic link or one of the
-command's inputs is refused before any work (64 or 73); --roadmap only ever
-replaces a roadmap file of Eugene's (or an empty file).
-
-Exit status: 0 ok, 1 some batch jobs failed, 64 usage, 65 bad input data,
-66 input file missing, 70 internal error, 73 cannot write output.
-Errors are one line on stderr: FILE:LINE: reason.
-)";
-
-struct Command {
-  std::vector<std::string> words;
-  eugene::core::Result<int> (*run)(const eugene::app::Argv&);
+        SSIM < 0.99; exit 65 when a picture is unreadable or sizes differ,
+        66 when one is missing.
+)"},
 };
 
-const Command kCommands[] = {
-    {{"mocap", "inspect"}, eugene::app::run_mocap_inspect},
-    {{"mocap", "space"}, eugene::app::run_mocap_space},
-    {{"locomotion"}, eugene::app::run_locomotion},
-    {{"plan"}, eugene::app::run_plan},
-    {{"animate"}, eugene::app::run_animate},
-    {{"render"}, eugene::app::run_render},
-    {{"compare"}, eugene::app::run_compare},
-};
+void print_usage(std::FILE* out, const std::string& group) {
+  if (group.empty()) std::fputs(kHeader, out);
+  for (const Command& command : kCommands) {
+    if (!group.empty() && command.words.front() != group) continue;
+    std::fputs(command.usage, out);
+    std::fputc('\n', out);
+  }
+  if (group.empty()) std::fputs(kFooter, out);
+}
+
+bool asks_for_help(const std::vector<std::string>& words) {
+  return std::any_of(words.begin(), words.end(),
+                     [](const std::string& w) { return w == "--help" || w == "-h"; });
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty()) {
-    std::fputs(kUsage, stderr);
+    print_usage(stderr, "");
     return 64;
   }
   if (words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
-    std::fputs(kUsage, stdout);
+    print_usage(stdout, "");
     return 0;
   }
   if (words[0] == "--version") {
@@ -131,6 +158,10 @@ int main(int argc, char** argv) {
     if (words.size() < command.words.size()) continue;
     if (!std::equal(command.words.begin(), command.words.end(), words.begin())) continue;
     const eugene::app::Argv rest(words.begin() + static_cast<long>(command.words.size()), words.end());
+    if (asks_for_help(rest)) {
+      std::fputs(command.usage, stdout);
+      return 0;
+    }
     try {
       const auto status = command.run(rest);
       if (!status) {
@@ -145,6 +176,19 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "eugene: internal error: %s\n", e.what());
       return 70;
     }
+  }
+  // A group word alone ("eugene mocap") or with --help lists the group's commands.
+  const bool group = std::any_of(std::begin(kCommands), std::end(kCommands), [&](const Command& c) {
+    return c.words.size() > 1 && c.words.front() == words[0];
+  });
+  if (group) {
+    if (asks_for_help(words) || words.size() == 1) {
+      print_usage(words.size() == 1 ? stderr : stdout, words[0]);
+      return words.size() == 1 ? 64 : 0;
+    }
+    std::fprintf(stderr, "eugene: unknown command '%s %s' (see eugene %s --help)\n", words[0].c_str(),
+                 words[1].c_str(), words[0].c_str());
+    return 64;
   }
   std::fprintf(stderr, "eugene: unknown command '%s' (see eugene --help)\n", words[0].c_str());
   return 64;

@@ -67,7 +67,8 @@ ordered_json report_json(const ClipReport& report) {
           {"floor_height", report.gait.floor_height},
           {"root_path_length", report.root_path_length},
           {"steady_cycles", report.gait.steady_count()},
-          {"cycles", cycles}};
+          {"cycles", cycles},
+          {"gait_analysis", report.no_gait.empty() ? "done" : report.no_gait}};
 }
 
 std::string report_text(const ClipReport& report) {
@@ -80,13 +81,15 @@ std::string report_text(const ClipReport& report) {
   const char* guessed_up = conversion.up_guessed ? "guessed" : "given";
   const double duration = clip.duration();
   std::string text = report.file + "\n";
-  text += printf_string("  skeleton   %d joints\n", clip.skeleton.size());
+  text += printf_string("  skeleton   %d joints, root %s\n", clip.skeleton.size(),
+                        clip.skeleton.joints.empty() ? "-" : clip.skeleton.joints.front().name.c_str());
   text += "  roles      " + roles + "\n";
   text += printf_string("  unit       %s (%.6g m per unit, %s)\n", conversion.unit_name.c_str(),
                         conversion.metres_per_unit, guessed_unit);
   text += printf_string("  up axis    %s (%s)\n", mocap::to_string(conversion.up_axis), guessed_up);
   text += "  reason     " + conversion.reason + "\n";
   text += printf_string("  frames     %d at %.6g fps, %.3f s\n", clip.frame_count(), clip.fps, duration);
+  if (!report.no_gait.empty()) return text + "  gait       " + report.no_gait + "\n";
   text += printf_string("  floor      z = %.3f m (lowest resting foot joint)\n", report.gait.floor_height);
   text += printf_string("  root path  %.2f m, %.2f m/s on average\n", report.root_path_length,
                         duration > 0.0 ? report.root_path_length / duration : 0.0);

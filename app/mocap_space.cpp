@@ -57,8 +57,11 @@ core::Result<int> run_mocap_space(const Argv& argv) {
     }
   }
   if (const auto size = args->value("--size")) {
-    if (std::sscanf(size->c_str(), "%dx%d", &plot.width, &plot.height) != 2) {
-      return core::fail(core::ErrorCode::kUsage, "--size takes WIDTHxHEIGHT, e.g. 1100x800");
+    char rest = 0;
+    if (std::sscanf(size->c_str(), "%dx%d%c", &plot.width, &plot.height, &rest) != 2 || plot.width < 200 ||
+        plot.height < 200 || plot.width > 8192 || plot.height > 8192) {
+      return core::fail(core::ErrorCode::kUsage,
+                        "--size takes WIDTHxHEIGHT within 200 .. 8192 px, e.g. 1100x800");
     }
   }
   plot.title = "Velocity space of " + args->positional[0];

@@ -20,13 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kRenderUsage =
-    "usage: eugene render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME [--scene SCENE] | --eye "
-    "x,y,z "
-    "--target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]";
-
 core::Error usage(const std::string& why) {
-  return core::Error{core::ErrorCode::kUsage, why + "\n" + kRenderUsage, {}, 0};
+  return core::Error{core::ErrorCode::kUsage, why + " (see eugene render --help)", {}, 0};
 }
 
 core::Result<std::vector<double>> numbers(const std::string& option, const std::string& text,
@@ -133,6 +128,31 @@ core::Result<int> run_render(const Argv& argv) {
     fps = *value;
   }
 
+  // The command line's camera, before any file is read: its mistakes are usage errors.
+  scenes::Camera camera;
+  const auto camera_name = args->value("--camera");
+  const bool eye_and_target = args->value("--eye") || args->value("--target");
+  if (eye_and_target) {
+    if (camera_name) return std::unexpected(usage("--camera and --eye/--target exclude each other"));
+    if (!args->value("--eye") || !args->value("--target"))
+      return std::unexpected(usage("--eye and --target go together"));
+    auto eye = point(*args, "--eye");
+    if (!eye) return std::unexpected(eye.error());
+    auto target = point(*args, "--target");
+    if (!target) return std::unexpected(target.error());
+    camera.name = "command line";
+    camera.eye = *eye;
+    camera.target = *target;
+    if ((camera.target - camera.eye).norm() < 1e-6)
+      return std::unexpected(usage("--eye and --target are the same point: nothing to look at"));
+    if (const auto fov = args->value("--fov")) {
+      auto degrees = parse_number("--fov", *fov);
+      if (!degrees || !(*degrees > 0.0 && *degrees < 180.0))
+        return std::unexpected(usage("--fov: expected degrees in (0, 180)"));
+      camera.fov = core::deg_to_rad(*degrees);
+    }
+  }
+
   fs::path input = args->positional[0];
   if (fs::is_directory(input)) input /= "scene.glb";
   // Before any work: frames go into a folder, the video into a file.
@@ -150,32 +170,12 @@ core::Result<int> run_render(const Argv& argv) {
   auto frames = frame_list(*args->value("--frames"), scene->frame_count);
   if (!frames) return std::unexpected(frames.error());
 
-  const double aspect = static_cast<double>(settings.width) / settings.height;
-  scenes::Camera camera;
-  const auto camera_name = args->value("--camera");
-  if (args->value("--eye") || args->value("--target")) {
-    if (camera_name) return std::unexpected(usage("--camera and --eye/--target exclude each other"));
-    if (!args->value("--eye") || !args->value("--target"))
-      return std::unexpected(usage("--eye and --target go together"));
-    auto eye = point(*args, "--eye");
-    if (!eye) return std::unexpected(eye.error());
-    auto target = point(*args, "--target");
-    if (!target) return std::unexpected(target.error());
-    camera.name = "command line";
-    camera.eye = *eye;
-    camera.target = *target;
-    if (const auto fov = args->value("--fov")) {
-      auto degrees = parse_number("--fov", *fov);
-      if (!degrees || !(*degrees > 0.0 && *degrees < 180.0))
-        return std::unexpected(usage("--fov: expected degrees in (0, 180)"));
-      camera.fov = core::deg_to_rad(*degrees);
-    }
-  } else if (camera_name && *camera_name != "auto") {
+  if (!eye_and_target && camera_name && *camera_name != "auto") {
     auto named = named_camera(*args, *camera_name, *scene, input);
     if (!named) return std::unexpected(named.error());
     camera = *named;
-  } else {
-    camera = exporters::auto_camera(scene->bounds(), aspect);
+  } else if (!eye_and_target) {
+    camera = exporters::auto_camera(scene->bounds(), static_cast<double>(settings.width) / settings.height);
   }
 
   const auto start = std::chrono::steady_clock::now();

@@ -15,19 +15,29 @@ core::Result<ClipReport> inspect_clip(const fs::path& path, const ClipReportOpti
   report.file = path.string();
   report.clip = std::move(read->clip);
   report.conversion = std::move(read->conversion);
-  auto roles = find_roles(report.clip.skeleton, options.roles);
+  auto roles = find_available_roles(report.clip.skeleton, options.roles);
   if (!roles) {
     core::Error error = roles.error();
     if (error.file.empty()) error.file = report.file;
     return std::unexpected(std::move(error));
   }
-  report.roles = *roles;
+  report.roles = roles->roles;
   report.role_names = role_assignments(report.roles, report.clip.skeleton);
+  if (!roles->missing.empty()) {
+    std::string list;
+    for (const std::string& role : roles->missing) list += (list.empty() ? "" : ", ") + role;
+    report.no_gait =
+        "gait analysis needs the roles " + list + " (not a whole person, or name them with --roles)";
+    return report;
+  }
+  if (auto checked = find_roles(report.clip.skeleton, options.roles); !checked) {
+    report.no_gait = "gait analysis needs distinct roles: " + checked.error().message;
+    return report;
+  }
   auto gait = analyse_gait(report.clip, report.roles, options.gait);
   if (!gait) {
-    core::Error error = gait.error();
-    error.file = report.file;
-    return std::unexpected(std::move(error));
+    report.no_gait = "gait analysis failed: " + gait.error().message;
+    return report;
   }
   report.gait = std::move(*gait);
   for (std::size_t f = 1; f < report.gait.root_xy.size(); ++f) {

@@ -34,11 +34,15 @@ struct ClipReport {
   std::vector<RoleAssignment> role_names;  // the roles found, in RoleMapping key order
   GaitAnalysis gait;
   double root_path_length = 0.0;  // [m] pelvis path on the floor over the whole clip
+  // Why there is no gait analysis (roles it needs are missing, or it failed);
+  // empty when `gait` holds one. The skeleton and units are reported anyway.
+  std::string no_gait;
 };
 
 // Reads, converts and analyses one BVH file. Errors are those of the reader
-// (kMissingInput, kBadInput with file and line) and of the role finder
-// (kBadInput naming the missing roles, with the file).
+// (kMissingInput, kBadInput with file and line) and of a role mapping naming
+// joints the skeleton lacks; a skeleton that is not a whole person gets the
+// roles that exist and `no_gait` saying which are missing.
 core::Result<ClipReport> inspect_clip(const std::filesystem::path& path,
                                       const ClipReportOptions& options = {});
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "mocap/bvh.h"
@@ -250,10 +251,12 @@ core::Result<MotionLibrary> MotionLibrary::load(const std::filesystem::path& dir
   std::sort(files.begin(), files.end());
   std::vector<Clip> clips;
   std::vector<ClipUse> unreadable;
+  std::optional<core::Error> first_unreadable;
   for (const auto& file : files) {
     auto bvh = read_bvh(file);
     if (!bvh) {
       unreadable.push_back({file.stem().string(), 0, "unreadable: " + bvh.error().what()});
+      if (!first_unreadable) first_unreadable = bvh.error();
       continue;
     }
     clips.push_back(std::move(bvh->clip));
@@ -261,9 +264,17 @@ core::Result<MotionLibrary> MotionLibrary::load(const std::filesystem::path& dir
   auto library = build(clips, settings);
   if (!library) {
     core::Error error = library.error();
-    for (const ClipUse& use : unreadable) error.message += "; " + use.clip + ": " + use.note;
     if (files.empty()) error.message = "motion library: no .bvh files";
     error.file = directory.string();
+    // A file that could not be read is the likeliest cause: its own file and
+    // line lead, the library's verdict follows.
+    if (first_unreadable) {
+      error.message = first_unreadable->message + " (so the motion library " + directory.string() +
+                      " fails: " + error.message + "; " + std::to_string(unreadable.size()) + " of " +
+                      std::to_string(files.size()) + " files unreadable)";
+      error.file = first_unreadable->file;
+      error.line = first_unreadable->line;
+    }
     return std::unexpected(error);
   }
   library->uses_.insert(library->uses_.end(), unreadable.begin(), unreadable.end());

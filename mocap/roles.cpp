@@ -151,6 +151,21 @@ class RoleFinder {
   }
 
   core::Result<JointRoles> run() {
+    auto found = search();
+    if (!found) return std::unexpected(found.error());
+    if (!found->missing.empty()) {
+      std::string list;
+      for (const std::string& role : found->missing) list += (list.empty() ? "" : ", ") + role;
+      return core::fail(core::ErrorCode::kBadInput,
+                        "cannot find the joints for roles: " + list + " (name them in a role mapping)");
+    }
+    if (std::string reason = check_distinct(found->roles); !reason.empty()) {
+      return core::fail(core::ErrorCode::kBadInput, reason);
+    }
+    return found->roles;
+  }
+
+  core::Result<PartialRoles> search() {
     for (const auto& [key, value] : overrides_) {
       if (!is_role_key(key))
         return core::fail(core::ErrorCode::kBadInput, "unknown joint role '" + key + "'");
@@ -191,16 +206,7 @@ class RoleFinder {
       require(arm_roles->elbow, std::string(side) + "_elbow");
       require(arm_roles->wrist, std::string(side) + "_wrist");
     }
-    if (!missing.empty()) {
-      std::string list;
-      for (const std::string& role : missing) list += (list.empty() ? "" : ", ") + role;
-      return core::fail(core::ErrorCode::kBadInput,
-                        "cannot find the joints for roles: " + list + " (name them in a role mapping)");
-    }
-    if (std::string reason = check_distinct(roles); !reason.empty()) {
-      return core::fail(core::ErrorCode::kBadInput, reason);
-    }
-    return roles;
+    return PartialRoles{roles, missing};
   }
 
  private:
@@ -447,6 +453,13 @@ core::Result<JointRoles> find_roles(const Skeleton& skeleton, const RoleMapping&
     return core::fail(core::ErrorCode::kBadInput, "unusable skeleton: " + reason);
   }
   return RoleFinder(skeleton, overrides).run();
+}
+
+core::Result<PartialRoles> find_available_roles(const Skeleton& skeleton, const RoleMapping& overrides) {
+  if (std::string reason = skeleton.validate(); !reason.empty()) {
+    return core::fail(core::ErrorCode::kBadInput, "unusable skeleton: " + reason);
+  }
+  return RoleFinder(skeleton, overrides).search();
 }
 
 }  // namespace eugene::mocap

@@ -65,4 +65,13 @@ core::Result<RoleMapping> read_role_mapping(const std::filesystem::path& path);
 // not found (toe and clavicle are optional).
 core::Result<JointRoles> find_roles(const Skeleton& skeleton, const RoleMapping& overrides = {});
 
+// What find_roles can find on a skeleton that need not be a whole person (legs
+// only, a prop, an animal): the roles found (the others -1) and the required
+// roles it lacks, by name. Errors only for an unusable skeleton or mapping.
+struct PartialRoles {
+  JointRoles roles;
+  std::vector<std::string> missing;
+};
+core::Result<PartialRoles> find_available_roles(const Skeleton& skeleton, const RoleMapping& overrides = {});
+
 }  // namespace eugene::mocap

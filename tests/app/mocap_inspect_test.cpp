@@ -122,5 +122,30 @@ TEST(MocapInspect, FolderRunContinuesPastABadFileAndExits1) {
   EXPECT_GE(doc["clips"][0].at("cycles").size(), 5u);
 }
 
+// A valid BVH of something that is not a whole person (here a hip and one
+// leg) is reported — skeleton, units, the roles there are — with the reason
+// there is no gait analysis, exit 0: only commands that need the roles refuse.
+TEST(MocapInspect, ASkeletonThatIsNotAPersonIsReportedNotRefused) {
+  const fs::path file = testing::test_data("bvh/good/legs_only.bvh");
+  const Outcome text = eugene("mocap inspect " + quoted(file), "legs_text");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("skeleton   3 joints, root Hips"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("roles      pelvis=Hips"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("gait       gait analysis needs the roles neck, head,"), std::string::npos)
+      << text.out;
+  const Outcome json = eugene("mocap inspect --json " + quoted(file), "legs_json");
+  ASSERT_EQ(json.status, 0) << json.err;
+  const auto clip = nlohmann::json::parse(json.out)["clips"][0];
+  EXPECT_EQ(clip["joints"], 3);
+  EXPECT_EQ(clip["roles"]["pelvis"], "Hips");
+  EXPECT_EQ(clip["cycles"].size(), 0u);
+  EXPECT_NE(clip["gait_analysis"].get<std::string>().find("needs the roles"), std::string::npos);
+  // A library made of it cannot animate anyone: that command refuses.
+  const fs::path library = testing::temp_dir("legs_library");
+  fs::copy_file(file, library / "legs_only.bvh");
+  const Outcome space = eugene("mocap space " + quoted(library), "legs_space");
+  EXPECT_EQ(space.status, 65) << space.err;
+}
+
 }  // namespace
 }  // namespace eugene
