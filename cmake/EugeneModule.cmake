@@ -10,7 +10,10 @@ endfunction()
 # eugene_test_suite(MODULE DEPS...): one GoogleTest executable per test file
 # of a module's test folder (test_<module>_<file>), each test registered with
 # ctest. Tests find the repository through EUGENE_SOURCE_DIR and ../shared
-# beside it (tests that need it skip when it is absent).
+# beside it (tests that need it skip when it is absent). The files that feed
+# Eugene hostile input get the label "bad-input", which the sanitizer build
+# runs (README).
+set(EUGENE_BAD_INPUT_TESTS "bad_input|output_safety|output_folder|isolated|mesh_import|scene_loader|files")
 function(eugene_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   foreach(source ${sources})
@@ -19,10 +22,15 @@ function(eugene_test_suite name)
     set(target test_${name}_${stem})
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE eugene_test_support ${ARGN} GTest::gtest_main GTest::gmock)
+    set(labels "")
+    if(stem MATCHES "^(${EUGENE_BAD_INPUT_TESTS})$")
+      set(labels "bad-input")
+    endif()
     gtest_discover_tests(${target}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "EUGENE_SOURCE_DIR=${PROJECT_SOURCE_DIR};EUGENE_BINARY_DIR=${PROJECT_BINARY_DIR}")
+      PROPERTIES ENVIRONMENT "EUGENE_SOURCE_DIR=${PROJECT_SOURCE_DIR};EUGENE_BINARY_DIR=${PROJECT_BINARY_DIR}"
+                 LABELS "${labels}")
   endforeach()
 endfunction()
 
