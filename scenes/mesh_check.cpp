@@ -397,6 +397,59 @@ class GltfCheck {
   std::size_t node_count_ = 0;
 };
 
+// asset.version "1.0" (or, as early exporters wrote it, the number 1).
+bool gltf_version_1(const json& doc) {
+  if (!doc.is_object() || !doc.contains("asset") || !doc["asset"].is_object()) return false;
+  const json& version = doc["asset"].value("version", json());
+  return (version.is_string() && version.get<std::string>().starts_with("1")) ||
+         (version.is_number() && version.get<double>() < 2.0);
+}
+
+// glTF 1.0 (.gltf only: assimp has no reader for its binary form) keys its
+// lists by id: the references that leave the folder and the node graph.
+Result<void> check_gltf1(const Check& c, const json& doc) {
+  for (const char* list : {"buffers", "images", "shaders"}) {
+    if (!doc.contains(list)) continue;
+    if (!doc[list].is_object()) return c.refuse(std::string(list) + " is not an object (glTF 1.0)");
+    for (const auto& [id, item] : doc[list].items()) {
+      if (!item.is_object()) return c.refuse(std::string(list) + "." + id + " is not an object");
+      if (const auto uri = item.find("uri"); uri != item.end()) {
+        if (!uri->is_string() || !reference_inside(uri->get<std::string>()))
+          return c.refuse(std::string(list) + "." + id + ".uri leaves the file's folder");
+      }
+    }
+  }
+  if (!doc.contains("nodes")) return {};
+  if (!doc["nodes"].is_object()) return c.refuse("nodes is not an object (glTF 1.0)");
+  const json& nodes = doc["nodes"];
+  if (nodes.size() > c.limits.max_nodes)
+    return c.refuse(std::to_string(nodes.size()) + " nodes, over the limit of " +
+                    std::to_string(c.limits.max_nodes));
+  std::map<std::string, std::string> parent;
+  for (const auto& [id, node] : nodes.items()) {
+    if (!node.is_object()) return c.refuse("nodes." + id + " is not an object");
+    const auto children = node.find("children");
+    if (children == node.end()) continue;
+    if (!children->is_array()) return c.refuse("nodes." + id + ".children is not an array");
+    for (const json& child : *children) {
+      if (!child.is_string() || !nodes.contains(child.get<std::string>()))
+        return c.refuse("nodes." + id + ".children: " + child.dump() + " is not a node");
+      if (!parent.emplace(child.get<std::string>(), id).second || child.get<std::string>() == id)
+        return c.refuse("node '" + child.get<std::string>() + "' has two parents or is its own child");
+    }
+  }
+  for (const auto& [id, node] : nodes.items()) {
+    std::string at = id;
+    for (int depth = 0; parent.contains(at); ++depth) {
+      if (depth > c.limits.max_node_depth)
+        return c.refuse("its node hierarchy is deeper than " + std::to_string(c.limits.max_node_depth) +
+                        " levels or has a cycle");
+      at = parent.at(at);
+    }
+  }
+  return {};
+}
+
 Result<void> check_gltf(const Check& c, std::string_view bytes, bool glb) {
   std::string_view text = bytes;
   std::size_t bin_bytes = 0;
@@ -425,6 +478,7 @@ Result<void> check_gltf(const Check& c, std::string_view bytes, bool glb) {
     return c.refuse("its JSON nests deeper than " + std::to_string(c.limits.max_json_nesting) + " levels");
   const json doc = json::parse(text, nullptr, false);
   if (doc.is_discarded()) return c.refuse("its JSON does not parse");
+  if (gltf_version_1(doc)) return check_gltf1(c, doc);
   return GltfCheck(c, doc, bin_bytes, glb).run();
 }
 
@@ -458,6 +512,8 @@ std::optional<std::string> attribute(std::string_view tag, std::string_view name
 }
 
 Result<void> check_collada(const Check& c, std::string_view xml) {
+  if (xml.starts_with("\xff\xfe") || xml.starts_with("\xfe\xff"))
+    return c.refuse("UTF-16 XML is not read: save the file as UTF-8");
   std::vector<XmlNode> nodes;
   std::vector<long long> open;  // per open element: its node index, or -1
   const auto innermost = [&]() -> long long {
@@ -523,9 +579,12 @@ Result<void> check_collada(const Check& c, std::string_view xml) {
     }
     if (name == "unit") {
       if (const auto meter = attribute(tag, "meter")) {
+        // Tools in comma-decimal locales write "0,01"; assimp reads it as 0.01.
+        std::string text = *meter;
+        std::replace(text.begin(), text.end(), ',', '.');
         double m = 0.0;
-        const auto [p, ec] = std::from_chars(meter->data(), meter->data() + meter->size(), m);
-        if (ec != std::errc{} || !std::isfinite(m) || !(m > 0.0) || m > 1e6)
+        const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), m);
+        if (ec != std::errc{} || p != text.data() + text.size() || !std::isfinite(m) || !(m > 0.0) || m > 1e6)
           return c.refuse("<unit meter=\"" + *meter + "\"> is not a positive length of at most 1e6 m");
       }
     }

@@ -233,5 +233,34 @@ TEST(MeshImport, DeliberatelyBrokenTestModelsGiveMeshesOrCleanErrors) {
   EXPECT_GE(refused, 8);
 }
 
+// The structural checks before assimp refuse hostile files, not real ones:
+// every mesh of the third-party assets imports, and so do the test models'
+// COLLADA files with a comma-decimal <unit meter="0,010000"> and glTF 1.0.
+TEST(MeshImport, RealFilesPassTheChecksBeforeAssimp) {
+  for (const char* file : {"Collada/teapots.DAE", "Collada/earthCylindrical.DAE",
+                           "glTF/CesiumMilkTruck/CesiumMilkTruck.gltf", "glTF/TwoBoxes/TwoBoxes.gltf"}) {
+    const fs::path path = kAssimpModels / file;
+    if (!fs::exists(path)) GTEST_SKIP() << "assimp-testmodels not installed";
+    const auto mesh = import_mesh(path);
+    EXPECT_TRUE(mesh) << mesh.error().what();
+  }
+  const auto teapots = import_mesh(kAssimpModels / "Collada/teapots.DAE");
+  ASSERT_TRUE(teapots);
+  EXPECT_NEAR(bounds(*teapots).extents().x(), 1.0065, 1e-3);  // centimetres: the unit is applied
+  EUGENE_REQUIRE_SHARED();
+  int imported = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(testing::shared_dir() / "assets-ref")) {
+    const std::string extension = entry.path().extension().string();
+    if (!entry.is_regular_file() ||
+        !(extension == ".dae" || extension == ".DAE" || extension == ".stl" || extension == ".STL" ||
+          extension == ".obj" || extension == ".glb" || extension == ".gltf" || extension == ".ply"))
+      continue;
+    const auto mesh = import_mesh(entry.path());
+    EXPECT_TRUE(mesh) << mesh.error().what();
+    ++imported;
+  }
+  EXPECT_GT(imported, 50);
+}
+
 }  // namespace
 }  // namespace eugene::scenes
