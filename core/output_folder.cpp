@@ -18,6 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxMarkerBytes = std::size_t{1} << 20;
+constexpr const char* kMarkerHeader =
+    "eugene output folder: a run of eugene wrote every entry listed below\n";
 
 // The entries a folder's marker lists, or an empty set when it has none.
 std::set<std::string> marked_entries(const fs::path& dir, bool& has_marker) {
@@ -147,16 +149,20 @@ Result<fs::path> OutputFolder::stage() {
   if (!fs::create_directory(staged, ec))
     return fail(ErrorCode::kCannotWrite, "cannot create the output folder: " + ec.message(), staged.string());
   staged_ = staged;
+  // Marked at once, so that a run killed while writing leaves a folder the
+  // next run knows as ours; commit() lists the entries.
+  if (auto marked = write_file_atomic(staged_ / kOutputMarker, kMarkerHeader); !marked)
+    return std::unexpected(marked.error());
   return staged_;
 }
 
 Result<void> OutputFolder::commit() {
   if (staged_.empty()) return fail(ErrorCode::kInternal, "output folder committed before it was staged");
-  std::string marker = "eugene output folder: a run of eugene wrote every entry listed below\n";
+  std::string marker = kMarkerHeader;
   std::error_code ec;
   std::vector<std::string> names;
   for (fs::directory_iterator it(staged_, ec), end; !ec && it != end; it.increment(ec))
-    names.push_back(it->path().filename().string());
+    if (it->path().filename() != kOutputMarker) names.push_back(it->path().filename().string());
   std::sort(names.begin(), names.end());
   for (const std::string& name : names) marker += name + "\n";
   if (auto written = write_file_atomic(staged_ / kOutputMarker, marker); !written) return written;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -153,6 +154,26 @@ TEST(OutputSafety, FileOutputsRefuseDevicesLinksAndTheirOwnInputs) {
   EXPECT_TRUE(fs::is_symlink(dir / "link"));
   EXPECT_EQ(slurp(clip), clip_text);
   EXPECT_EQ(fs::symlink_status("/dev/null").type(), fs::file_type::character);
+}
+
+// Runs killed at any moment (kill -9) leave staging or replaced folders
+// beside DIR; the next run cleans them up, and DIR is never lost.
+TEST(OutputSafety, KilledRunsLeaveNothingTheNextRunDoesNotCleanUp) {
+  const fs::path parent = testing::temp_dir("safety_killed");
+  const fs::path dir = parent / "out";
+  ASSERT_EQ(eugene("animate mariachi -o " + quoted(dir) + " --quiet", "killed_first").status, 0);
+  const std::string binary = (testing::binary_dir() / "eugene").string();
+  for (const char* delay : {"0.05", "0.2", "0.4", "0.6", "0.8", "1.0"}) {
+    const std::string command = "'" + binary + "' animate mariachi --quiet -o " + quoted(dir) +
+                                " >/dev/null 2>&1 & pid=$!; sleep " + delay + "; kill -9 $pid; wait $pid";
+    std::system(command.c_str());
+    // Whenever it died, an earlier complete output is still there or comes back.
+  }
+  ASSERT_EQ(eugene("animate mariachi -o " + quoted(dir) + " --quiet", "killed_last").status, 0);
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(parent)) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"out"});
+  EXPECT_TRUE(fs::is_regular_file(dir / "scene.glb"));
 }
 
 }  // namespace
