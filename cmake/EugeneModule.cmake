@@ -13,7 +13,7 @@ endfunction()
 # beside it (tests that need it skip when it is absent). The files that feed
 # Eugene hostile input get the label "bad-input", which the sanitizer build
 # runs (README).
-set(EUGENE_BAD_INPUT_TESTS "bad_input|output_safety|output_folder|isolated|mesh_import|scene_loader|files")
+set(EUGENE_BAD_INPUT_TESTS "bad_input|bvh_bad_input|output_safety|output_folder|isolated|mesh_import|scene_loader|files|roadmap_trust")
 function(eugene_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   foreach(source ${sources})
@@ -25,6 +25,7 @@ function(eugene_test_suite name)
     set(labels "")
     if(stem MATCHES "^(${EUGENE_BAD_INPUT_TESTS})$")
       set(labels "bad-input")
+      set_property(GLOBAL APPEND PROPERTY EUGENE_BAD_INPUT_TARGETS ${target})
     endif()
     gtest_discover_tests(${target}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -72,6 +72,7 @@ Result<std::string> decode(std::string_view bytes, const std::string& what) {
                                std::string(bytes.substr(kHead, file_size)), line});
 }
 
+#ifndef EUGENE_ASAN
 // The child's virtual memory now [bytes], from /proc/self/statm (pages).
 std::size_t current_address_space() {
   std::ifstream statm("/proc/self/statm");
@@ -79,6 +80,7 @@ std::size_t current_address_space() {
   statm >> pages;
   return pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
+#endif
 
 [[noreturn]] void child(int fd, const std::function<Result<std::string>()>& work,
                         const IsolationLimits& limits) {

@@ -195,14 +195,16 @@ LoadedRoadmap load_roadmap(const std::filesystem::path& file, std::uint64_t key,
   if (!std::filesystem::exists(file, ec)) return {std::nullopt, "rebuilt: no roadmap file"};
   auto bytes = core::read_file(file, kMaxFileBytes);
   if (!bytes) return {std::nullopt, "rebuilt: unreadable file (" + bytes.error().what() + ")"};
-  const std::string& data = *bytes;
+  return parse_roadmap(*bytes, key, actor_count);
+}
+
+LoadedRoadmap parse_roadmap(std::string_view data, std::uint64_t key, int actor_count) {
   if (data.size() < sizeof kMagic + 4 + 8 + 12 + 8) return corrupt("too short");
   if (std::memcmp(data.data(), kMagic, sizeof kMagic) != 0) return corrupt("not a roadmap file");
-  Reader tail(std::string_view(data).substr(data.size() - 8));
-  if (tail.u64() != fnv1a(std::string_view(data).substr(0, data.size() - 8)))
-    return corrupt("checksum mismatch");
+  Reader tail(data.substr(data.size() - 8));
+  if (tail.u64() != fnv1a(data.substr(0, data.size() - 8))) return corrupt("checksum mismatch");
 
-  Reader r(std::string_view(data).substr(sizeof kMagic, data.size() - sizeof kMagic - 8));
+  Reader r(data.substr(sizeof kMagic, data.size() - sizeof kMagic - 8));
   const std::uint32_t version = r.u32();
   if (version != kRoadmapFormatVersion) {
     return {std::nullopt, "rebuilt: format version " + std::to_string(version)};

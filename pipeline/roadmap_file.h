@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/error.h"
 #include "pipeline/roadmap.h"
@@ -51,5 +52,7 @@ struct LoadedRoadmap {
   std::string note;
 };
 LoadedRoadmap load_roadmap(const std::filesystem::path& file, std::uint64_t key, int actor_count);
+// The same from the file's bytes.
+LoadedRoadmap parse_roadmap(std::string_view bytes, std::uint64_t key, int actor_count);
 
 }  // namespace eugene::pipeline

@@ -3,6 +3,8 @@
 # (Blender converts GLB to FBX and checks exports headless), and the npm
 # packages of tools/validate (the Khronos glTF validator and three.js the
 # exporter tests run). Non-interactive and idempotent; runs as root or through sudo.
+# `scripts/setup.sh --fuzz` also installs clang 19 and its libFuzzer runtime,
+# for the EUGENE_FUZZ build (fuzz/).
 set -euo pipefail
 
 packages=(
@@ -17,6 +19,9 @@ packages=(
   nodejs npm
   blender python3-numpy
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang-19 libclang-rt-19-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

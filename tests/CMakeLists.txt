@@ -14,3 +14,9 @@ add_subdirectory(pipeline)
 add_subdirectory(scenes)
 add_subdirectory(app)
 add_subdirectory(tools)
+
+# What the sanitizer run of the bad-input tests needs built (README):
+# `cmake --build BUILD --target bad-input-tests`.
+get_property(bad_input_targets GLOBAL PROPERTY EUGENE_BAD_INPUT_TARGETS)
+add_custom_target(bad-input-tests)
+add_dependencies(bad-input-tests eugene ${bad_input_targets})
