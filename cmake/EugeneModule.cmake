@@ -30,8 +30,10 @@ function(eugene_test_suite name)
     gtest_discover_tests(${target}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "EUGENE_SOURCE_DIR=${PROJECT_SOURCE_DIR};EUGENE_BINARY_DIR=${PROJECT_BINARY_DIR}"
-                 LABELS "${labels}")
+      # LABELS first: the discovery script flattens the ENVIRONMENT list, whose
+      # second entry would otherwise swallow the next property's name.
+      PROPERTIES LABELS "${labels}"
+                 ENVIRONMENT "EUGENE_SOURCE_DIR=${PROJECT_SOURCE_DIR};EUGENE_BINARY_DIR=${PROJECT_BINARY_DIR}")
   endforeach()
 endfunction()
 

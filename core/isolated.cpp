@@ -168,6 +168,9 @@ Result<std::string> run_isolated(const std::function<Result<std::string>()>& wor
     const int signal = WTERMSIG(status);
     return fail(ErrorCode::kBadInput, "crashed (" + signal_name(signal) + ")", what);
   }
+  // A sanitizer turns a crash into its report and exit status 1, without a reply.
+  if (reply.empty() && WIFEXITED(status) && WEXITSTATUS(status) != 0)
+    return fail(ErrorCode::kBadInput, "crashed (exit status " + std::to_string(WEXITSTATUS(status)) + ")", what);
   auto result = decode(reply, what);
   if (!result && result.error().file.empty()) result.error().file = what;
   return result;

@@ -36,7 +36,10 @@ TEST(Isolated, ACrashIsAnErrorNamingTheSignal) {
       "crash.glb");
   ASSERT_FALSE(crashed);
   EXPECT_EQ(crashed.error().code, ErrorCode::kBadInput);
-  EXPECT_EQ(crashed.error().what(), "crash.glb: crashed (SIGSEGV)");
+  // A sanitizer build reports the crash itself and exits 1 instead of dying by the signal.
+  EXPECT_TRUE(crashed.error().what() == "crash.glb: crashed (SIGSEGV)" ||
+              crashed.error().what() == "crash.glb: crashed (exit status 1)")
+      << crashed.error().what();
 }
 
 TEST(Isolated, AnExceptionIsAnError) {
