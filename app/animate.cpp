@@ -19,8 +19,8 @@
 #include "exporters/fbx_export.h"
 #include "exporters/gltf_export.h"
 #include "exporters/top_view.h"
+#include "locomotion/quality.h"
 #include "mocap/bvh.h"
-#include "mocap/quality.h"
 #include "pipeline/run.h"
 
 namespace eugene::app {
@@ -29,15 +29,15 @@ namespace {
 namespace fs = std::filesystem;
 
 nlohmann::ordered_json quality_json(const pipeline::ActorAnimation& actor, const pipeline::CastMember& member,
-                                    const mocap::Trajectory& trajectory) {
+                                    const locomotion::Trajectory& trajectory) {
   const mocap::JointRoles& roles = member.library->roles();
-  const mocap::LocomotionResult& loco = actor.locomotion;
-  const mocap::JointContacts planted{loco.left_heel, loco.left_toe, loco.right_heel, loco.right_toe};
-  const mocap::FootSkate skate = mocap::foot_skate(actor.clip, roles, planted);
-  const mocap::FootSkate design_skate = mocap::foot_skate(actor.clip, roles, loco.design_contacts);
-  const mocap::PathError path = mocap::path_error(actor.clip, roles, trajectory);
-  const mocap::Continuity jumps = mocap::continuity(actor.clip);
-  const mocap::ContactHeight height = mocap::contact_height(
+  const locomotion::LocomotionResult& loco = actor.locomotion;
+  const locomotion::JointContacts planted{loco.left_heel, loco.left_toe, loco.right_heel, loco.right_toe};
+  const locomotion::FootSkate skate = locomotion::foot_skate(actor.clip, roles, planted);
+  const locomotion::FootSkate design_skate = locomotion::foot_skate(actor.clip, roles, loco.design_contacts);
+  const locomotion::PathError path = locomotion::path_error(actor.clip, roles, trajectory);
+  const locomotion::Continuity jumps = locomotion::continuity(actor.clip);
+  const locomotion::ContactHeight height = locomotion::contact_height(
       actor.clip, roles, planted, member.library->ankle_rest_height(), member.library->toe_rest_height());
   return {
       {"foot_skate_mm_per_frame", {{"mean", skate.mean_mm}, {"max", skate.max_mm}}},

@@ -7,17 +7,17 @@
 
 #include "app/args.h"
 #include "app/commands.h"
-#include "exporters/image_compare.h"
+#include "render/image_compare.h"
 
 namespace eugene::app {
 namespace {
 
 // An unreadable picture is bad input data (65), a missing one a missing input (66).
-core::Result<exporters::Image> read_picture(const std::string& path) {
+core::Result<render::Image> read_picture(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     return core::fail(core::ErrorCode::kMissingInput, "no such file", path);
-  auto image = exporters::read_png(path);
+  auto image = render::read_png(path);
   if (!image) {
     core::Error error = image.error();
     error.code = core::ErrorCode::kBadInput;
@@ -43,12 +43,12 @@ core::Result<int> run_compare(const Argv& argv) {
   if (!a) return std::unexpected(a.error());
   auto b = read_picture(b_path);
   if (!b) return std::unexpected(b.error());
-  auto result = exporters::compare_images(*a, *b);
+  auto result = render::compare_images(*a, *b);
   if (!result) return core::bad_input(b_path, 0, result.error().message + " (" + a_path + ")");
   if (const auto diff = args->value("--diff"))
-    if (auto written = exporters::write_png(*diff, exporters::diff_image(*a, *b)); !written)
+    if (auto written = render::write_png(*diff, render::diff_image(*a, *b)); !written)
       return std::unexpected(written.error());
-  const exporters::CompareThresholds limits;
+  const render::CompareThresholds limits;
   std::printf("pixels differing by more than %.0f/255: %.4f %% (limit %.2f %%)\n",
               limits.pixel_tolerance * 255.0, 100.0 * result->differing, 100.0 * limits.max_differing);
   std::printf("largest difference: %.0f/255 (limit %.0f/255)\n", result->max_difference * 255.0,

@@ -12,10 +12,10 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "core/files.h"
+#include "locomotion/locomotion.h"
+#include "locomotion/path_spec.h"
+#include "locomotion/quality.h"
 #include "mocap/bvh.h"
-#include "mocap/locomotion.h"
-#include "mocap/path_spec.h"
-#include "mocap/quality.h"
 
 namespace eugene::app {
 
@@ -59,25 +59,26 @@ core::Result<int> run_locomotion(const Argv& argv) {
       return core::fail(core::ErrorCode::kUsage, "--fps must be within 1 .. 240 frames/s, got " + *text);
     fps = *value;
   }
-  auto trajectory = mocap::read_path_spec(*path_spec, fps);
+  auto trajectory = locomotion::read_path_spec(*path_spec, fps);
   if (!trajectory) return std::unexpected(trajectory.error());
-  mocap::MotionLibrarySettings library_settings;
+  locomotion::MotionLibrarySettings library_settings;
   library_settings.add_mirrored = !args->flag("--no-mirror");
-  auto library = mocap::MotionLibrary::load(*library_dir, library_settings);
+  auto library = locomotion::MotionLibrary::load(*library_dir, library_settings);
   if (!library) return std::unexpected(library.error());
-  auto result = mocap::animate_locomotion(*trajectory, *library);
+  auto result = locomotion::animate_locomotion(*trajectory, *library);
   if (!result) return std::unexpected(result.error());
 
   const mocap::JointRoles& roles = library->roles();
-  const mocap::JointContacts planted{result->left_heel, result->left_toe, result->right_heel,
-                                     result->right_toe};
-  const mocap::FootSkate skate = mocap::foot_skate(result->clip, roles, planted);
-  const mocap::FootSkate design_skate = mocap::foot_skate(result->clip, roles, result->design_contacts);
-  const mocap::PathError path = mocap::path_error(result->clip, roles, *trajectory);
-  const mocap::Continuity jumps = mocap::continuity(result->clip);
-  const mocap::ContactHeight height = mocap::contact_height(
+  const locomotion::JointContacts planted{result->left_heel, result->left_toe, result->right_heel,
+                                          result->right_toe};
+  const locomotion::FootSkate skate = locomotion::foot_skate(result->clip, roles, planted);
+  const locomotion::FootSkate design_skate =
+      locomotion::foot_skate(result->clip, roles, result->design_contacts);
+  const locomotion::PathError path = locomotion::path_error(result->clip, roles, *trajectory);
+  const locomotion::Continuity jumps = locomotion::continuity(result->clip);
+  const locomotion::ContactHeight height = locomotion::contact_height(
       result->clip, roles, planted, library->ankle_rest_height(), library->toe_rest_height());
-  const mocap::LocomotionReport& report = result->report;
+  const locomotion::LocomotionReport& report = result->report;
 
   // The report is written before the clip so that a failure leaves neither.
   nlohmann::ordered_json json = {

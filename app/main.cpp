@@ -57,7 +57,7 @@ const Command kCommands[] = {
      eugene::app::run_locomotion,
      R"(  locomotion --library DIR --path PATH_SPEC [--fps N] -o OUT.bvh [--report FILE.json]
         The locomotion controller following a path specification (segments
-        straight/arc/scurve/waypoint, see mocap/path_spec.h); prints foot skate,
+        straight/arc/scurve/waypoint, see locomotion/path_spec.h); prints foot skate,
         path error, contact height and continuity; --report writes them as JSON.
 )"},
     {{"plan"},

@@ -6,8 +6,8 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "exporters/velocity_space_plot.h"
-#include "mocap/motion_library.h"
-#include "mocap/path_spec.h"
+#include "locomotion/motion_library.h"
+#include "locomotion/path_spec.h"
 
 namespace eugene::app {
 
@@ -23,15 +23,15 @@ core::Result<int> run_mocap_space(const Argv& argv) {
     if (const auto spec = args->value("--trace")) inputs.emplace_back(*spec);
     if (auto usable = check_output_files({*png}, inputs); !usable) return std::unexpected(usable.error());
   }
-  mocap::MotionLibrarySettings settings;
+  locomotion::MotionLibrarySettings settings;
   settings.add_mirrored = !args->flag("--no-mirror");
-  auto library = mocap::MotionLibrary::load(args->positional[0], settings);
+  auto library = locomotion::MotionLibrary::load(args->positional[0], settings);
   if (!library) return std::unexpected(library.error());
 
   std::printf("%s\n", library->summary().c_str());
   std::printf("%4s  %-44s %8s %10s %8s\n", "id", "cycle", "v [m/s]", "w [deg/s]", "T [s]");
   for (std::size_t i = 0; i < library->cycles().size(); ++i) {
-    const mocap::LibraryCycle& cycle = library->cycles()[i];
+    const locomotion::LibraryCycle& cycle = library->cycles()[i];
     std::printf("%4zu  %-44s %8.3f %10.2f %8.3f\n", i, cycle.label.c_str(), cycle.v,
                 core::rad_to_deg(cycle.omega), cycle.period);
   }
@@ -40,7 +40,7 @@ core::Result<int> run_mocap_space(const Argv& argv) {
   if (!png) return 0;
   std::vector<core::Vec2> trace;
   if (const auto spec = args->value("--trace")) {
-    auto trajectory = mocap::read_path_spec(*spec, 30.0);
+    auto trajectory = locomotion::read_path_spec(*spec, 30.0);
     if (!trajectory) return std::unexpected(trajectory.error());
     for (const auto& sample : trajectory->samples) trace.emplace_back(sample.v, sample.omega);
   }

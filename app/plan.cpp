@@ -12,10 +12,10 @@
 namespace eugene::app {
 namespace {
 
-exporters::TopViewContent top_view_content(const SceneJob& job, const pipeline::Roadmap& roadmap,
-                                           const pipeline::TimedPath* timed) {
+exporters::TopViewContent top_view_content(const SceneJob& job, const planning::Roadmap& roadmap,
+                                           const planning::TimedPath* timed) {
   exporters::TopViewContent content;
-  for (const pipeline::Edge& e : roadmap.edges()) {
+  for (const planning::Edge& e : roadmap.edges()) {
     const auto& a = roadmap.nodes()[e.from].q.actors[0];
     const auto& b = roadmap.nodes()[e.to].q.actors[0];
     content.roadmap_edges.push_back({core::Vec2(a.x, a.y), core::Vec2(b.x, b.y)});
@@ -61,17 +61,17 @@ core::Result<int> run_plan(const Argv& argv) {
   const Progress progress(*args);
   auto job = load_scene_job(args->positional[0], *args, progress);
   if (!job) return std::unexpected(job.error());
-  auto planner = pipeline::Planner::make(job->scene, pipeline::reach_models(job->cast), job->planner);
+  auto planner = planning::Planner::make(job->scene, pipeline::reach_models(job->cast), job->planner);
   if (!planner) return std::unexpected(planner.error());
   progress.stage("plan", "learning the roadmap or loading it, then the query");
   auto outcome = planner->plan();
   if (!outcome) return std::unexpected(outcome.error());
 
-  std::optional<pipeline::TimedPath> timed;
+  std::optional<planning::TimedPath> timed;
   double trajectory_seconds = 0.0;
   if (outcome->found) {
     const auto begin = std::chrono::steady_clock::now();
-    auto t = pipeline::time_path(outcome->path, job->scene, pipeline::timing_settings(job->scene, job->cast));
+    auto t = planning::time_path(outcome->path, job->scene, pipeline::timing_settings(job->scene, job->cast));
     if (!t) return std::unexpected(t.error());
     trajectory_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     timed = std::move(*t);

@@ -10,9 +10,9 @@
 
 #include "app/args.h"
 #include "app/commands.h"
-#include "exporters/frames.h"
-#include "exporters/glb_reader.h"
-#include "exporters/renderer.h"
+#include "render/frames.h"
+#include "render/glb_reader.h"
+#include "render/renderer.h"
 #include "scenes/scene_loader.h"
 
 namespace eugene::app {
@@ -71,7 +71,7 @@ core::Result<std::vector<int>> frame_list(const std::string& text, int frame_cou
 // The camera called `name`: from --scene's list when given, else from the
 // input's own cameras (a run's scene.glb holds its scene's).
 core::Result<scenes::Camera> named_camera(const Args& args, const std::string& name,
-                                          const exporters::RenderScene& input, const fs::path& input_file) {
+                                          const render::RenderScene& input, const fs::path& input_file) {
   const auto scene_arg = args.value("--scene");
   if (!scene_arg) {
     std::string known;
@@ -107,7 +107,7 @@ core::Result<int> run_render(const Argv& argv) {
   if (args->positional.size() != 1 || !output || !args->value("--frames") || !args->value("--size"))
     return std::unexpected(usage("render needs INPUT, --frames, --size and -o"));
 
-  exporters::RenderSettings settings;
+  render::RenderSettings settings;
   {
     const std::string size = *args->value("--size");
     const std::size_t x = size.find('x');
@@ -165,7 +165,7 @@ core::Result<int> run_render(const Argv& argv) {
   if (const auto video = args->value("--video"))
     if (auto usable = check_output_files({*video}, {input}); !usable) return std::unexpected(usable.error());
   if (!fs::exists(input)) return core::fail(core::ErrorCode::kMissingInput, "no such file", input.string());
-  auto scene = exporters::read_gltf_scene(input, fps);
+  auto scene = render::read_gltf_scene(input, fps);
   if (!scene) return std::unexpected(scene.error());
   auto frames = frame_list(*args->value("--frames"), scene->frame_count);
   if (!frames) return std::unexpected(frames.error());
@@ -175,14 +175,13 @@ core::Result<int> run_render(const Argv& argv) {
     if (!named) return std::unexpected(named.error());
     camera = *named;
   } else if (!eye_and_target) {
-    camera = exporters::auto_camera(scene->bounds(), static_cast<double>(settings.width) / settings.height);
+    camera = render::auto_camera(scene->bounds(), static_cast<double>(settings.width) / settings.height);
   }
 
   const auto start = std::chrono::steady_clock::now();
-  exporters::FramesRequest request{*frames, camera, settings, *output, std::nullopt};
+  render::FramesRequest request{*frames, camera, settings, *output, std::nullopt};
   if (const auto video = args->value("--video")) request.video = *video;
-  if (auto written = exporters::write_frames(*scene, request); !written)
-    return std::unexpected(written.error());
+  if (auto written = render::write_frames(*scene, request); !written) return std::unexpected(written.error());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("rendered %zu frame(s) %dx%d to %s in %.2f s (%.1f ms/frame, PNG included)\n", frames->size(),
               settings.width, settings.height, output->c_str(), seconds, 1000.0 * seconds / frames->size());

@@ -7,7 +7,7 @@
 
 #include "core/files.h"
 #include "core/hash.h"
-#include "pipeline/roadmap_file.h"
+#include "planning/roadmap_file.h"
 #include "scenes/scene_loader.h"
 
 namespace eugene::app {
@@ -21,9 +21,9 @@ std::vector<std::filesystem::path> split_search_path(const std::string& text) {
   return dirs;
 }
 
-nlohmann::ordered_json configuration_json(const pipeline::Configuration& q) {
+nlohmann::ordered_json configuration_json(const planning::Configuration& q) {
   nlohmann::ordered_json actors = nlohmann::json::array();
-  for (const pipeline::Pose2& p : q.actors) actors.push_back({p.x, p.y, p.theta});
+  for (const planning::Pose2& p : q.actors) actors.push_back({p.x, p.y, p.theta});
   const core::Quat& r = q.object_rotation;
   return {{"actors", actors},
           {"object_position", {q.object_position.x(), q.object_position.y(), q.object_position.z()}},
@@ -61,7 +61,7 @@ core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& 
   const std::filesystem::path file = scene_file(scene_arg);
   // Before any work: --roadmap is read and rewritten, so it must be a roadmap.
   if (auto roadmap = args.value("--roadmap")) {
-    if (auto usable = pipeline::check_roadmap_target(*roadmap); !usable)
+    if (auto usable = planning::check_roadmap_target(*roadmap); !usable)
       return std::unexpected(usable.error());
     if (auto distinct = core::check_not_input(*roadmap, file, "scene file"); !distinct)
       return std::unexpected(distinct.error());
@@ -102,9 +102,9 @@ core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& 
   return job;
 }
 
-nlohmann::ordered_json plan_json(const SceneJob& job, const pipeline::PlanOutcome& outcome,
-                                 const pipeline::TimedPath* timed, double trajectory_seconds) {
-  const pipeline::RoadmapStats& r = outcome.roadmap;
+nlohmann::ordered_json plan_json(const SceneJob& job, const planning::PlanOutcome& outcome,
+                                 const planning::TimedPath* timed, double trajectory_seconds) {
+  const planning::RoadmapStats& r = outcome.roadmap;
   nlohmann::ordered_json waypoints = nlohmann::json::array();
   for (const auto& q : outcome.path.waypoints) waypoints.push_back(configuration_json(q));
   nlohmann::ordered_json json = {{"scene", job.scene.name},
@@ -133,7 +133,7 @@ nlohmann::ordered_json plan_json(const SceneJob& job, const pipeline::PlanOutcom
     nlohmann::ordered_json samples = nlohmann::json::array();
     for (const auto& s : timed->actors[a].samples)
       samples.push_back({s.position.x(), s.position.y(), s.heading, s.v, s.omega});
-    const pipeline::ActorMotionFigures& f = timed->figures[a];
+    const planning::ActorMotionFigures& f = timed->figures[a];
     actors.push_back({{"name", job.scene.actors[a].name},
                       {"max_speed_m_s", f.max_speed},
                       {"max_turn_rate_rad_s", f.max_turn_rate},

@@ -12,8 +12,8 @@
 #include "app/args.h"
 #include "core/error.h"
 #include "pipeline/cast.h"
-#include "pipeline/planner.h"
-#include "pipeline/timing.h"
+#include "planning/planner.h"
+#include "planning/timing.h"
 #include "scenes/scene.h"
 
 namespace eugene::app {
@@ -34,7 +34,7 @@ struct SceneJob {
   scenes::Scene scene;
   std::string scene_hash;  // FNV-1a of the scene file's bytes, hex
   pipeline::Cast cast;
-  pipeline::PlannerSettings planner;
+  planning::PlannerSettings planner;
 };
 
 // The scene file `scene_arg` names: the file itself, or a built-in scene's.
@@ -49,7 +49,7 @@ core::Result<SceneJob> load_scene_job(const std::string& scene_arg, const Args& 
 
 // The plan as JSON: path, roadmap, stage timings [s] and, when timed, the
 // trajectory per frame.
-nlohmann::ordered_json plan_json(const SceneJob& job, const pipeline::PlanOutcome& outcome,
-                                 const pipeline::TimedPath* timed, double trajectory_seconds);
+nlohmann::ordered_json plan_json(const SceneJob& job, const planning::PlanOutcome& outcome,
+                                 const planning::TimedPath* timed, double trajectory_seconds);
 
 }  // namespace eugene::app

@@ -1,6 +1,6 @@
-// Analytic 7-DOF arm IK (retarget/arm_ik.h): solves per second on one core.
+// Analytic 7-DOF arm IK (kinematics/arm_ik.h): solves per second on one core.
 // The chain is the mannequin's left arm (1.75 m stature, tools/gaitgen) with
-// the default limits of retarget/arm_skeleton.h; targets come from forward
+// the default limits of kinematics/arm_skeleton.h; targets come from forward
 // kinematics of random configurations within the limits.
 #include <benchmark/benchmark.h>
 
@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "retarget/arm_ik.h"
+#include "kinematics/arm_ik.h"
 
 namespace {
 
 using namespace eugene;
-using retarget::ArmChain;
-using retarget::Vec3;
+using kinematics::ArmChain;
+using kinematics::Vec3;
 
 ArmChain mannequin_left_arm() {
   const double h = 1.75;
@@ -45,11 +45,11 @@ const std::vector<Case>& cases() {
     core::Rng rng(2000);
     std::vector<Case> out;
     for (int i = 0; i < 4096; ++i) {
-      const retarget::ArmConfiguration q = retarget::random_arm_configuration(chain, rng);
+      const kinematics::ArmConfiguration q = kinematics::random_arm_configuration(chain, rng);
       Vec3 elbow, wrist;
       const core::Transform t =
-          retarget::arm_forward_kinematics(chain, q.shoulder, q.elbow_angle, q.wrist, &elbow, &wrist);
-      out.push_back({t, retarget::swivel_of(chain, elbow, wrist)});
+          kinematics::arm_forward_kinematics(chain, q.shoulder, q.elbow_angle, q.wrist, &elbow, &wrist);
+      out.push_back({t, kinematics::swivel_of(chain, elbow, wrist)});
     }
     return out;
   }();
@@ -63,7 +63,7 @@ void BM_SolveAtSwivel(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Case& c = all[i++ & 4095];
-    benchmark::DoNotOptimize(retarget::solve_arm_ik_at_swivel(chain, c.target, c.swivel));
+    benchmark::DoNotOptimize(kinematics::solve_arm_ik_at_swivel(chain, c.target, c.swivel));
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -76,7 +76,7 @@ void BM_SolvePreferFeasible(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Case& c = all[i++ & 4095];
-    benchmark::DoNotOptimize(retarget::solve_arm_ik(chain, c.target, c.swivel));
+    benchmark::DoNotOptimize(kinematics::solve_arm_ik(chain, c.target, c.swivel));
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -89,7 +89,7 @@ void BM_SolvePreferElbowDown(benchmark::State& state) {
   const auto& all = cases();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(retarget::solve_arm_ik(chain, all[i++ & 4095].target, 0.0));
+    benchmark::DoNotOptimize(kinematics::solve_arm_ik(chain, all[i++ & 4095].target, 0.0));
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -101,7 +101,7 @@ void BM_FeasibleSwivel(benchmark::State& state) {
   const auto& all = cases();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(retarget::feasible_swivel(chain, all[i++ & 4095].target));
+    benchmark::DoNotOptimize(kinematics::feasible_swivel(chain, all[i++ & 4095].target));
   }
   state.SetItemsProcessed(state.iterations());
 }

@@ -156,7 +156,7 @@ void BM_Distance(benchmark::State& state) {
   run(state, [](const CollisionWorld& w, Probe& p, const Transform& t) { return w.distance(p, t).distance; });
 }
 
-// The planner's cylinder check (pipeline/reduced_model.cpp): the same poses
+// The planner's cylinder check (planning/reduced_model.cpp): the same poses
 // on the room's floor footprint instead of FCL.
 void BM_FootprintCollides(benchmark::State& state) {
   const auto target = static_cast<std::size_t>(state.range(0)) * 1000;

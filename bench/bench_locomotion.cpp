@@ -8,8 +8,8 @@
 
 #include "bench/shared_data.h"
 
-#include "mocap/locomotion.h"
-#include "mocap/path_spec.h"
+#include "locomotion/locomotion.h"
+#include "locomotion/path_spec.h"
 
 namespace {
 
@@ -18,14 +18,14 @@ using namespace eugene;
 
 fs::path library_dir() { return bench::shared_dir() / "mocap" / "bandai-namco-2"; }
 
-const mocap::MotionLibrary* library() {
-  static const auto library = mocap::MotionLibrary::load(library_dir());
+const locomotion::MotionLibrary* library() {
+  static const auto library = locomotion::MotionLibrary::load(library_dir());
   return library ? &*library : nullptr;
 }
 
 // About 70 s of walking: straights, arcs both ways, an S-curve, start and stop.
-const mocap::Trajectory& trajectory() {
-  static const auto trajectory = mocap::parse_path_spec(
+const locomotion::Trajectory& trajectory() {
+  static const auto trajectory = locomotion::parse_path_spec(
       "speed 1.2\nfrom_rest\nto_rest\nstraight 10\narc 4 90\nstraight 5\narc 1.5 -180\nscurve 10 2\n"
       "speed 0.8\nstraight 6\narc 2 120\nstraight 10\n",
       "bench.path", 30.0);
@@ -33,13 +33,13 @@ const mocap::Trajectory& trajectory() {
 }
 
 void run(benchmark::State& state, bool foot_locking) {
-  const mocap::MotionLibrary* lib = library();
+  const locomotion::MotionLibrary* lib = library();
   if (!lib) return state.SkipWithError(("needs ../shared: " + library_dir().string()).c_str());
-  mocap::LocomotionSettings settings;
+  locomotion::LocomotionSettings settings;
   settings.foot_locking = foot_locking;
-  const mocap::Trajectory& t = trajectory();
+  const locomotion::Trajectory& t = trajectory();
   for (auto _ : state) {
-    auto result = mocap::animate_locomotion(t, *lib, settings);
+    auto result = locomotion::animate_locomotion(t, *lib, settings);
     benchmark::DoNotOptimize(result);
   }
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(t.frame_count()) * state.iterations(),

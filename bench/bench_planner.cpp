@@ -27,9 +27,9 @@
 #include <ompl/util/Console.h>
 
 #include "bench/furniture.h"
-#include "pipeline/planner.h"
+#include "planning/planner.h"
 #include "scenes/scene_loader.h"
-#include "tests/pipeline/planning_scene_yaml.h"
+#include "tests/planning/planning_scene_yaml.h"
 
 namespace {
 
@@ -53,9 +53,9 @@ void learning(benchmark::State& state, MakeScene make_scene) {
   double nodes = 0, edges = 0, samples = 0;
   for (auto _ : state) {
     const scenes::Scene s = make_scene(static_cast<std::uint64_t>(runs + 1));
-    pipeline::PlannerSettings settings;
+    planning::PlannerSettings settings;
     settings.learn_until_connected = state.range(0) != 0;
-    auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
+    auto planner = planning::Planner::make(s, planning::default_reach(s), settings);
     auto outcome = planner->plan();
     found += outcome->found;
     nodes += outcome->roadmap.nodes;
@@ -222,11 +222,11 @@ void BM_EugeneApartmentQuery(benchmark::State& state) {
   const auto dir = std::filesystem::temp_directory_path() / "eugene_bench_apartment";
   const auto learnt = dir / "learnt.roadmap", file = dir / "query.roadmap";
   {
-    pipeline::PlannerSettings settings;
+    planning::PlannerSettings settings;
     settings.roadmap_file = learnt;
     std::filesystem::remove(learnt);
     const scenes::Scene s = apartment(kTasks[0]);
-    auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
+    auto planner = planning::Planner::make(s, planning::default_reach(s), settings);
     if (!planner || !planner->plan()) std::abort();
   }
   std::vector<double> seconds;
@@ -235,11 +235,11 @@ void BM_EugeneApartmentQuery(benchmark::State& state) {
     const Task& task = kTasks[queries % std::size(kTasks)];
     scenes::Scene s = apartment(task);
     s.seed = static_cast<std::uint64_t>(queries + 1);
-    pipeline::PlannerSettings settings;
+    planning::PlannerSettings settings;
     settings.roadmap_file = file;
     settings.learn_until_connected = true;
     std::filesystem::copy_file(learnt, file, std::filesystem::copy_options::overwrite_existing);
-    auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
+    auto planner = planning::Planner::make(s, planning::default_reach(s), settings);
     auto outcome = planner->plan();
     const auto& t = outcome->timings;
     seconds.push_back(t.learning + t.query + t.shortcut);
@@ -266,9 +266,9 @@ void BM_EugeneNarrowDoorsSeeds(benchmark::State& state) {
     learning.clear(), nodes.clear(), found = 0, failed.clear();
     for (int seed = 1; seed <= seeds; ++seed) {
       const scenes::Scene s = scene(static_cast<std::uint64_t>(seed));
-      pipeline::PlannerSettings settings;
+      planning::PlannerSettings settings;
       settings.learn_until_connected = true;
-      auto planner = pipeline::Planner::make(s, pipeline::default_reach(s), settings);
+      auto planner = planning::Planner::make(s, planning::default_reach(s), settings);
       auto outcome = planner->plan();
       found += outcome->found;
       if (!outcome->found) failed += " " + std::to_string(seed);
@@ -293,16 +293,16 @@ BENCHMARK(BM_EugeneNarrowDoorsSeeds)->Arg(100)->Unit(benchmark::kSecond)->Iterat
 
 // SE(2) for the waiter, R³ and SO(2) for the tray's position and yaw.
 struct OmplProblem {
-  std::unique_ptr<pipeline::ReducedModel> model;
+  std::unique_ptr<planning::ReducedModel> model;
   og::SimpleSetupPtr setup;
 };
 
-pipeline::Configuration to_configuration(const ob::State* state) {
+planning::Configuration to_configuration(const ob::State* state) {
   const auto* compound = state->as<ob::CompoundState>();
   const auto* base = compound->as<ob::SE2StateSpace::StateType>(0);
   const auto* position = compound->as<ob::RealVectorStateSpace::StateType>(1);
   const auto* yaw = compound->as<ob::SO2StateSpace::StateType>(2);
-  pipeline::Configuration q;
+  planning::Configuration q;
   q.actors.push_back({base->getX(), base->getY(), base->getYaw()});
   q.object_position = core::Vec3(position->values[0], position->values[1], position->values[2]);
   q.object_rotation = core::Quat(Eigen::AngleAxisd(yaw->value, core::Vec3::UnitZ()));
@@ -311,8 +311,8 @@ pipeline::Configuration to_configuration(const ob::State* state) {
 
 OmplProblem ompl_problem(const scenes::Scene& s) {
   OmplProblem problem;
-  problem.model = std::make_unique<pipeline::ReducedModel>(
-      std::move(*pipeline::ReducedModel::make(s, pipeline::default_reach(s))));
+  problem.model = std::make_unique<planning::ReducedModel>(
+      std::move(*planning::ReducedModel::make(s, planning::default_reach(s))));
   auto se2 = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds floor(2);
   floor.setLow(0, problem.model->bounds_min().x()), floor.setHigh(0, problem.model->bounds_max().x());
@@ -328,7 +328,7 @@ OmplProblem ompl_problem(const scenes::Scene& s) {
   space->addSubspace(r3, 1.0);
   space->addSubspace(std::make_shared<ob::SO2StateSpace>(), problem.model->object_radius());
   problem.setup = std::make_shared<og::SimpleSetup>(space);
-  pipeline::ReducedModel* model = problem.model.get();
+  planning::ReducedModel* model = problem.model.get();
   problem.setup->setStateValidityChecker(
       [model](const ob::State* state) { return model->valid(to_configuration(state)); });
   problem.setup->getSpaceInformation()->setStateValidityCheckingResolution(s.planning.resolution /
@@ -338,7 +338,7 @@ OmplProblem ompl_problem(const scenes::Scene& s) {
     (*state)[0] = q.actors[0].x, (*state)[1] = q.actors[0].y, (*state)[2] = q.actors[0].theta;
     (*state)[3] = q.object_position.x(), (*state)[4] = q.object_position.y(),
     (*state)[5] = q.object_position.z();
-    (*state)[6] = pipeline::yaw_of(q.object_rotation);
+    (*state)[6] = planning::yaw_of(q.object_rotation);
   }
   // A heading of 180° read from the scene may lie a rounding error above
   // OMPL's [-pi, pi) range.

@@ -1,16 +1,16 @@
 // Frame renderer speed (issue 6 asks for the render time per frame at
 // 1280x720): the mannequin walking past a few boxes, drawn by
-// exporters::Renderer (Mesa llvmpipe without a GPU), with and without PNG
+// render::Renderer (Mesa llvmpipe without a GPU), with and without PNG
 // encoding. Each iteration renders the next frame of the 60-frame walk.
 
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
 
-#include "exporters/render_scene.h"
-#include "exporters/renderer.h"
 #include "mocap/bvh.h"
 #include "mocap/roles.h"
+#include "render/render_scene.h"
+#include "render/renderer.h"
 
 namespace {
 
@@ -20,7 +20,7 @@ using core::Vec3;
 
 struct Walk {
   mocap::Clip clip;
-  exporters::RenderScene scene;
+  render::RenderScene scene;
   bool ok = false;
 };
 
@@ -44,7 +44,7 @@ const Walk& walk() {
         {"crate", scenes::Box{Vec3(0.3, 0.3, 0.4)}, Transform(Eigen::Translation3d(1.0, 1.2, 0.4))});
     scene.environment.push_back(
         {"pillar", scenes::Cylinder{0.15, 1.6}, Transform(Eigen::Translation3d(-0.6, 0.9, 0.8))});
-    auto render_scene = exporters::from_export(scene);
+    auto render_scene = render::from_export(scene);
     if (!render_scene) return out;
     out.scene = std::move(*render_scene);
     out.ok = true;
@@ -56,19 +56,19 @@ const Walk& walk() {
 void render(benchmark::State& state, bool png) {
   const Walk& w = walk();
   if (!w.ok) return state.SkipWithError("cannot build the walk scene");
-  exporters::RenderSettings settings;
+  render::RenderSettings settings;
   settings.width = static_cast<int>(state.range(0));
   settings.height = static_cast<int>(state.range(1));
-  auto renderer = exporters::Renderer::create(settings);
+  auto renderer = render::Renderer::create(settings);
   if (!renderer) return state.SkipWithError(renderer.error().what().c_str());
   const scenes::Camera camera =
-      exporters::auto_camera(w.scene.bounds(), static_cast<double>(settings.width) / settings.height);
+      render::auto_camera(w.scene.bounds(), static_cast<double>(settings.width) / settings.height);
   int frame = 0;
   for (auto _ : state) {
     auto image = renderer->render(w.scene, frame++ % w.scene.frame_count, camera);
     if (!image) return state.SkipWithError(image.error().what().c_str());
     if (png) {
-      auto bytes = exporters::encode_png(*image);
+      auto bytes = render::encode_png(*image);
       benchmark::DoNotOptimize(bytes);
     }
     benchmark::DoNotOptimize(image);

@@ -9,13 +9,13 @@
 
 #include "core/geometry.h"
 #include "core/rng.h"
-#include "pipeline/bezier_steering.h"
-#include "pipeline/reeds_shepp.h"
+#include "planning/bezier_steering.h"
+#include "planning/reeds_shepp.h"
 
 namespace {
 
 using eugene::core::kPi;
-using eugene::pipeline::Pose2;
+using eugene::planning::Pose2;
 
 struct Pair {
   Pose2 from, to;
@@ -38,12 +38,12 @@ const std::vector<Pair>& pairs() {
 }
 
 void BM_BezierSteerAndSample(benchmark::State& state) {
-  const eugene::pipeline::BezierSettings settings{.kappa_max = 2.0};
+  const eugene::planning::BezierSettings settings{.kappa_max = 2.0};
   std::size_t i = 0;
   int found = 0;
   for (auto _ : state) {
     const Pair& p = pairs()[i++ % pairs().size()];
-    const auto curve = eugene::pipeline::steer_bezier(p.from, p.to, settings);
+    const auto curve = eugene::planning::steer_bezier(p.from, p.to, settings);
     if (curve) {
       ++found;
       benchmark::DoNotOptimize(curve->sample(0.05));
@@ -54,7 +54,7 @@ void BM_BezierSteerAndSample(benchmark::State& state) {
 BENCHMARK(BM_BezierSteerAndSample);
 
 void BM_BezierSampleOnly(benchmark::State& state) {
-  const auto curve = eugene::pipeline::steer_bezier({0, 0, 0}, {4, 2, kPi / 2}, {});
+  const auto curve = eugene::planning::steer_bezier({0, 0, 0}, {4, 2, kPi / 2}, {});
   for (auto _ : state) benchmark::DoNotOptimize(curve->sample(0.05));
   state.counters["points"] = static_cast<double>(curve->sample(0.05).size());
 }
@@ -64,7 +64,7 @@ void BM_ReedsSheppShortest(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Pair& p = pairs()[i++ % pairs().size()];
-    benchmark::DoNotOptimize(eugene::pipeline::reeds_shepp_shortest(p.from, p.to, 1.0));
+    benchmark::DoNotOptimize(eugene::planning::reeds_shepp_shortest(p.from, p.to, 1.0));
   }
 }
 BENCHMARK(BM_ReedsSheppShortest);

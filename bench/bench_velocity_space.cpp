@@ -6,12 +6,12 @@
 #include <benchmark/benchmark.h>
 
 #include "core/rng.h"
-#include "mocap/velocity_space.h"
+#include "locomotion/velocity_space.h"
 
 namespace {
 
-using eugene::mocap::VelocityPoint;
-using eugene::mocap::VelocitySpace;
+using eugene::locomotion::VelocityPoint;
+using eugene::locomotion::VelocitySpace;
 
 // `cycles` points of a mirrored walking library: 0.4–1.8 m/s, ±1.2 rad/s.
 std::vector<VelocityPoint> library(int cycles) {

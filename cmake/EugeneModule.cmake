@@ -1,10 +1,15 @@
-# eugene_module(NAME DEPS...): one static library per module folder, built from
-# every .cpp in it, with the repository root as include root ("mocap/bvh.h").
+# eugene_module(NAME [PUBLIC DEPS...] [PRIVATE DEPS...]): one static library
+# per module folder, eugene_NAME (alias Eugene::NAME), built from every .cpp in
+# it, with the repository root as include root ("mocap/bvh.h"). PUBLIC: what
+# its headers use (other modules, Eigen); PRIVATE: what only its .cpp files use
+# (the third-party libraries it wraps, DESIGN §2).
 function(eugene_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "PUBLIC;PRIVATE")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_library(eugene_${name} STATIC ${sources})
-  target_include_directories(eugene_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(eugene_${name} PUBLIC ${ARGN})
+  add_library(Eugene::${name} ALIAS eugene_${name})
+  target_include_directories(eugene_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+  target_link_libraries(eugene_${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
 endfunction()
 
 # eugene_test_suite(MODULE DEPS...): one GoogleTest executable per test file

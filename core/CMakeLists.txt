@@ -1,1 +1,1 @@
-eugene_module(core Eigen3::Eigen)
+eugene_module(core PUBLIC Eigen3::Eigen)

@@ -1,12 +1,8 @@
-eugene_module(exporters eugene_mocap eugene_scenes ${OpenCV_LIBS})
-# SYSTEM: OpenCV 4.6 headers warn under C++20 (enum arithmetic), not our code.
-target_include_directories(eugene_exporters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-# assimp stays behind the module's .cpp files (DESIGN §2).
-target_link_libraries(eugene_exporters PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
-# The frame renderer: OpenGL over EGL (Mesa's surfaceless platform without a
-# GPU), MP4 through OpenCV's video writer.
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-find_package(OpenCV REQUIRED COMPONENTS videoio)
-target_link_libraries(eugene_exporters PRIVATE OpenGL::OpenGL OpenGL::EGL opencv_videoio)
-# FBX goes through headless Blender (fbx_export.cpp) and its scripts here.
+# OpenCV draws the plots and top views; assimp writes glTF (DESIGN §2): both
+# stay behind the module's .cpp files.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+eugene_module(exporters PUBLIC eugene_locomotion eugene_scenes
+              PRIVATE opencv_core opencv_imgproc opencv_imgcodecs assimp::assimp nlohmann_json::nlohmann_json)
+target_include_directories(eugene_exporters SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# FBX goes through headless Blender (fbx_export.cpp) and its scripts.
 target_compile_definitions(eugene_exporters PRIVATE EUGENE_BLENDER_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/tools/blender")

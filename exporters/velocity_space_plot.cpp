@@ -129,13 +129,13 @@ void draw_legend(cv::Mat& img, const VelocityPlotLayout& layout, bool with_trace
   }
 }
 
-void draw_trace(cv::Mat& img, const VelocityPlotLayout& layout, const mocap::VelocitySpace& space,
+void draw_trace(cv::Mat& img, const VelocityPlotLayout& layout, const locomotion::VelocitySpace& space,
                 const std::vector<core::Vec2>& trace) {
   if (trace.empty()) return;
   const auto at = [&](const core::Vec2& p) { return to_cv(layout.pixel(p.x(), p.y())); };
   // A segment is red unless both its ends are feasible.
   const auto colour = [&](const core::Vec2& a, const core::Vec2& b) {
-    const mocap::VelocityHull& hull = space.hull();
+    const locomotion::VelocityHull& hull = space.hull();
     return hull.contains(a.x(), a.y(), 1e-9) && hull.contains(b.x(), b.y(), 1e-9) ? kTrace : kTraceOutside;
   };
   for (std::size_t i = 1; i + 1 < trace.size(); ++i)
@@ -151,14 +151,14 @@ void draw_trace(cv::Mat& img, const VelocityPlotLayout& layout, const mocap::Vel
 
 // Labels go beside their point where they overlap no other label or marker,
 // trying four corners in a fixed order (deterministic placement).
-void draw_points(cv::Mat& img, const VelocityPlotLayout& layout, const mocap::VelocitySpace& space,
+void draw_points(cv::Mat& img, const VelocityPlotLayout& layout, const locomotion::VelocitySpace& space,
                  PointLabels labels) {
   std::vector<cv::Rect> taken;
-  for (const mocap::VelocityPoint& p : space.points())
+  for (const locomotion::VelocityPoint& p : space.points())
     taken.push_back(cv::Rect(to_cv(layout.pixel(p.v, p.omega)) - cv::Point(7, 7), cv::Size(15, 15)));
   const cv::Rect area(layout.left, layout.top, layout.right - layout.left, layout.bottom - layout.top);
   if (labels != PointLabels::kNone) {
-    for (const mocap::VelocityPoint& p : space.points()) {
+    for (const locomotion::VelocityPoint& p : space.points()) {
       const std::string text =
           labels == PointLabels::kLabel && !p.label.empty() ? p.label : std::to_string(p.id);
       const cv::Size size = text_size(text, 0.4);
@@ -181,14 +181,14 @@ void draw_points(cv::Mat& img, const VelocityPlotLayout& layout, const mocap::Ve
       put_text(img, text, {chosen.x, chosen.y + size.height}, 0.4, kInk);
     }
   }
-  for (const mocap::VelocityPoint& p : space.points()) {
+  for (const locomotion::VelocityPoint& p : space.points()) {
     const cv::Point c = to_cv(layout.pixel(p.v, p.omega));
     cv::circle(img, c, 7, cv::Scalar::all(255), cv::FILLED, cv::LINE_8);
     cv::circle(img, c, 5, bgr(kCycleColour), cv::FILLED, cv::LINE_8);
   }
 }
 
-cv::Mat render(const mocap::VelocitySpace& space, const std::vector<core::Vec2>& trace,
+cv::Mat render(const locomotion::VelocitySpace& space, const std::vector<core::Vec2>& trace,
                const VelocityPlotSettings& settings) {
   const VelocityPlotLayout layout = velocity_plot_layout(space, trace, settings);
   cv::Mat img(settings.height, settings.width, CV_8UC3, cv::Scalar::all(255));
@@ -201,9 +201,9 @@ cv::Mat render(const mocap::VelocitySpace& space, const std::vector<core::Vec2>&
   for (const auto& [a, b] : space.edges()) {
     const auto find = [&](int id) {
       return *std::find_if(space.points().begin(), space.points().end(),
-                           [id](const mocap::VelocityPoint& p) { return p.id == id; });
+                           [id](const locomotion::VelocityPoint& p) { return p.id == id; });
     };
-    const mocap::VelocityPoint &pa = find(a), &pb = find(b);
+    const locomotion::VelocityPoint &pa = find(a), &pb = find(b);
     cv::line(img, at(pa.v, pa.omega), at(pb.v, pb.omega), kEdge, 1, cv::LINE_AA);
   }
   cv::polylines(img, std::vector<std::vector<cv::Point>>{hull}, true, kHullLine, 2, cv::LINE_AA);
@@ -229,7 +229,7 @@ std::array<int, 2> VelocityPlotLayout::pixel(double v, double omega) const {
   return {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))};
 }
 
-VelocityPlotLayout velocity_plot_layout(const mocap::VelocitySpace& space,
+VelocityPlotLayout velocity_plot_layout(const locomotion::VelocitySpace& space,
                                         const std::vector<core::Vec2>& trace,
                                         const VelocityPlotSettings& settings) {
   VelocityPlotLayout layout;
@@ -238,7 +238,7 @@ VelocityPlotLayout velocity_plot_layout(const mocap::VelocitySpace& space,
     v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
     w_lo = std::min(w_lo, omega), w_hi = std::max(w_hi, omega);
   };
-  for (const mocap::VelocityPoint& p : space.points()) grow(p.v, p.omega);
+  for (const locomotion::VelocityPoint& p : space.points()) grow(p.v, p.omega);
   for (const core::Vec2& p : trace) grow(p.x(), p.y());
   // Some air around the data, and never a zero-width axis.
   const double v_pad = std::max(0.06 * (v_hi - v_lo), 0.05);
@@ -250,7 +250,7 @@ VelocityPlotLayout velocity_plot_layout(const mocap::VelocitySpace& space,
   return layout;
 }
 
-core::Result<std::string> render_velocity_space_png(const mocap::VelocitySpace& space,
+core::Result<std::string> render_velocity_space_png(const locomotion::VelocitySpace& space,
                                                     const std::vector<core::Vec2>& trace,
                                                     const VelocityPlotSettings& settings) {
   if (settings.width < 320 || settings.width > 8000 || settings.height < 240 || settings.height > 8000)
@@ -271,7 +271,7 @@ core::Result<std::string> render_velocity_space_png(const mocap::VelocitySpace& 
 }
 
 core::Result<void> write_velocity_space_png(const std::filesystem::path& path,
-                                            const mocap::VelocitySpace& space,
+                                            const locomotion::VelocitySpace& space,
                                             const std::vector<core::Vec2>& trace,
                                             const VelocityPlotSettings& settings) {
   auto png = render_velocity_space_png(space, trace, settings);

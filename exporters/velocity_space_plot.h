@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 #include "core/geometry.h"
-#include "mocap/velocity_space.h"
+#include "locomotion/velocity_space.h"
 
 namespace eugene::exporters {
 
@@ -49,18 +49,18 @@ struct VelocityPlotLayout {
 };
 
 // `trace` is a sequence of (v [m/s], ω [rad/s]) over time, may be empty.
-VelocityPlotLayout velocity_plot_layout(const mocap::VelocitySpace& space,
+VelocityPlotLayout velocity_plot_layout(const locomotion::VelocitySpace& space,
                                         const std::vector<core::Vec2>& trace,
                                         const VelocityPlotSettings& settings = {});
 
 // PNG bytes; kBadInput for an image size out of range or a non-finite trace.
-core::Result<std::string> render_velocity_space_png(const mocap::VelocitySpace& space,
+core::Result<std::string> render_velocity_space_png(const locomotion::VelocitySpace& space,
                                                     const std::vector<core::Vec2>& trace,
                                                     const VelocityPlotSettings& settings = {});
 
 // The same written atomically to `path`.
 core::Result<void> write_velocity_space_png(const std::filesystem::path& path,
-                                            const mocap::VelocitySpace& space,
+                                            const locomotion::VelocitySpace& space,
                                             const std::vector<core::Vec2>& trace,
                                             const VelocityPlotSettings& settings = {});
 

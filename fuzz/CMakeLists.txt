@@ -9,5 +9,5 @@ endfunction()
 
 eugene_fuzzer(fuzz_bvh eugene_mocap)
 eugene_fuzzer(fuzz_scene eugene_scenes)
-eugene_fuzzer(fuzz_roadmap eugene_pipeline)
+eugene_fuzzer(fuzz_roadmap eugene_planning)
 eugene_fuzzer(fuzz_mesh_check eugene_scenes)

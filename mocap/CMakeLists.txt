@@ -1,1 +1,1 @@
-eugene_module(mocap eugene_core CGAL::CGAL)
+eugene_module(mocap PUBLIC eugene_core)

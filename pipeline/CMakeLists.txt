@@ -1,1 +1,1 @@
-eugene_module(pipeline eugene_scenes eugene_retarget)
+eugene_module(pipeline PUBLIC eugene_planning eugene_kinematics eugene_locomotion)

@@ -29,11 +29,11 @@ int HandTrack::frames_beyond_limits() const {
   return static_cast<int>(std::count(beyond_limits.begin(), beyond_limits.end(), 1));
 }
 
-core::Result<Animation> animate(const TimedPath& timed, const scenes::Scene& scene, const Cast& cast,
-                                StageSeconds* seconds) {
+core::Result<Animation> animate(const planning::TimedPath& timed, const scenes::Scene& scene,
+                                const Cast& cast, StageSeconds* seconds) {
   Animation animation;
   animation.fps = timed.fps;
-  for (const Configuration& q : timed.frames) {
+  for (const planning::Configuration& q : timed.frames) {
     core::Transform pose = core::Transform::Identity();
     pose.linear() = q.object_rotation.toRotationMatrix();
     pose.translation() = q.object_position;
@@ -41,7 +41,7 @@ core::Result<Animation> animate(const TimedPath& timed, const scenes::Scene& sce
   }
   auto begin = Clock::now();
   for (std::size_t a = 0; a < scene.actors.size(); ++a) {
-    auto locomotion = mocap::animate_locomotion(timed.actors[a], *cast.actors[a].library);
+    auto locomotion = locomotion::animate_locomotion(timed.actors[a], *cast.actors[a].library);
     if (!locomotion) return std::unexpected(locomotion.error());
     ActorAnimation actor;
     actor.clip = locomotion->clip;
@@ -83,7 +83,7 @@ void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame
   for (int h = 0; h < 2; ++h) {
     HandTrack& hand = animated.hands[h];
     if (!hand.holds) continue;
-    const retarget::SkeletonArm& arm = member.arm(hand.grasp.hand);
+    const kinematics::SkeletonArm& arm = member.arm(hand.grasp.hand);
     const core::Transform palm = palm_world(animation.object[frame], hand.grasp);
     mocap::Pose& pose = animated.clip.frames[frame];
     // Elbow-down to begin with, then where the elbow was.
@@ -92,7 +92,7 @@ void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame
                   : solve_grasp(arm, skeleton, palm, 0.0, pose);
     hand.swivel[frame] = result.swivel;
     hand.error[frame] = result.error;
-    hand.beyond_limits[frame] = result.status == retarget::ArmIkStatus::kNoFeasibleSwivel;
+    hand.beyond_limits[frame] = result.status == kinematics::ArmIkStatus::kNoFeasibleSwivel;
   }
 }
 
@@ -103,7 +103,7 @@ void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame
 void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, HandTrack& hand, int from,
                             int to) {
   ActorAnimation& animated = animation.actors[actor];
-  const retarget::SkeletonArm& arm = cast.actors[actor].arm(hand.grasp.hand);
+  const kinematics::SkeletonArm& arm = cast.actors[actor].arm(hand.grasp.hand);
   const int frames = animation.frame_count();
   const int end = std::min(frames - 1, to);
   for (int first = std::max(0, from); first <= end;) {

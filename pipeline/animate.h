@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "core/error.h"
-#include "mocap/locomotion.h"
+#include "locomotion/locomotion.h"
 #include "pipeline/cast.h"
-#include "pipeline/timing.h"
+#include "planning/timing.h"
 #include "scenes/scene.h"
 
 namespace eugene::pipeline {
@@ -27,10 +27,10 @@ struct HandTrack {
 };
 
 struct ActorAnimation {
-  mocap::Clip clip;                    // the library skeleton, metres, world Z up
-  mocap::LocomotionResult locomotion;  // before manipulation (contacts, report)
-  std::array<HandTrack, 2> hands;      // [0] left, [1] right
-  double max_grasp_error() const;      // [m] over both hands and all frames
+  mocap::Clip clip;                         // the library skeleton, metres, world Z up
+  locomotion::LocomotionResult locomotion;  // before manipulation (contacts, report)
+  std::array<HandTrack, 2> hands;           // [0] left, [1] right
+  double max_grasp_error() const;           // [m] over both hands and all frames
 };
 
 struct Animation {
@@ -44,8 +44,8 @@ struct StageSeconds {  // [s] wall clock, for reports only
   double locomotion = 0.0, manipulation = 0.0;
 };
 
-core::Result<Animation> animate(const TimedPath& timed, const scenes::Scene& scene, const Cast& cast,
-                                StageSeconds* seconds = nullptr);
+core::Result<Animation> animate(const planning::TimedPath& timed, const scenes::Scene& scene,
+                                const Cast& cast, StageSeconds* seconds = nullptr);
 
 // Re-solves actor a's holding arms at frame f for the frame's current spine
 // (after tuning moved it), keeping each arm's swivel as close as possible.

@@ -9,20 +9,20 @@
 #include <vector>
 
 #include "core/error.h"
-#include "mocap/motion_library.h"
-#include "pipeline/planner.h"
-#include "pipeline/reach.h"
-#include "pipeline/timing.h"
-#include "retarget/arm_skeleton.h"
+#include "kinematics/arm_skeleton.h"
+#include "locomotion/motion_library.h"
+#include "planning/planner.h"
+#include "planning/reach.h"
+#include "planning/timing.h"
 #include "scenes/scene.h"
 
 namespace eugene::pipeline {
 
 struct CastMember {
-  std::shared_ptr<const mocap::MotionLibrary> library;  // shared by actors of one folder
-  ReachModel reach;
-  retarget::SkeletonArm left_arm, right_arm;
-  const retarget::SkeletonArm& arm(scenes::Hand hand) const {
+  std::shared_ptr<const locomotion::MotionLibrary> library;  // shared by actors of one folder
+  planning::ReachModel reach;
+  kinematics::SkeletonArm left_arm, right_arm;
+  const kinematics::SkeletonArm& arm(scenes::Hand hand) const {
     return hand == scenes::Hand::kLeft ? left_arm : right_arm;
   }
 };
@@ -35,17 +35,18 @@ struct Cast {
 // library's own error (kBadInput naming the clip) or, with the scene file
 // and the object's line, when the object cannot be reached by a carrier at
 // its start or goal.
-core::Result<Cast> load_cast(const scenes::Scene& scene, const mocap::MotionLibrarySettings& settings = {});
+core::Result<Cast> load_cast(const scenes::Scene& scene,
+                             const locomotion::MotionLibrarySettings& settings = {});
 
 // [1/m] the sharpest curvature an actor may be planned to walk: the largest
 // κ at which its hull still offers a speed of at least min_speed [m/s].
-double walking_curvature_bound(const mocap::VelocityHull& hull, double min_speed = 0.5);
+double walking_curvature_bound(const locomotion::VelocityHull& hull, double min_speed = 0.5);
 
-// Planner settings for the cast: the smallest curvature bound over the
+// planning::Planner settings for the cast: the smallest curvature bound over the
 // actors, the scene's resolution.
-PlannerSettings planner_settings(const scenes::Scene& scene, const Cast& cast);
+planning::PlannerSettings planner_settings(const scenes::Scene& scene, const Cast& cast);
 // Timing settings at the scene's frame rate within every actor's hull.
-TimingSettings timing_settings(const scenes::Scene& scene, const Cast& cast);
-std::vector<ReachModel> reach_models(const Cast& cast);
+planning::TimingSettings timing_settings(const scenes::Scene& scene, const Cast& cast);
+std::vector<planning::ReachModel> reach_models(const Cast& cast);
 
 }  // namespace eugene::pipeline

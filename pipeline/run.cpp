@@ -14,19 +14,19 @@ double seconds_since(Clock::time_point begin) {
 }  // namespace
 
 core::Result<RunResult> run(const scenes::Scene& scene, const Cast& cast,
-                            const PlannerSettings& planner_settings, const ProgressFn& progress,
+                            const planning::PlannerSettings& planner_settings, const ProgressFn& progress,
                             const TuningSettings& tuning) {
   auto say = [&](const std::string& stage, const std::string& detail) {
     if (progress) progress(stage, detail);
   };
-  auto planner = Planner::make(scene, reach_models(cast), planner_settings);
+  auto planner = planning::Planner::make(scene, reach_models(cast), planner_settings);
   if (!planner) return std::unexpected(planner.error());
   auto checker = ResidualChecker::make(scene, cast);
   if (!checker) return std::unexpected(checker.error());
   core::Rng rng = core::Rng::stream(scene.seed, "tune");
 
   RunResult result;
-  Forbidden forbidden;
+  planning::Forbidden forbidden;
   say("plan", "roadmap and path");
   auto outcome = planner->plan();
   for (int attempt = 1;; ++attempt) {

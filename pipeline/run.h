@@ -12,9 +12,9 @@
 #include "core/error.h"
 #include "pipeline/animate.h"
 #include "pipeline/cast.h"
-#include "pipeline/planner.h"
-#include "pipeline/timing.h"
 #include "pipeline/tuning.h"
+#include "planning/planner.h"
+#include "planning/timing.h"
 #include "scenes/scene.h"
 
 namespace eugene::pipeline {
@@ -36,8 +36,8 @@ struct RunResult {
   std::string reason;
   int tries = 0;
   std::vector<std::string> notes;  // one line per try: what happened
-  PlanOutcome plan;                // of the last try
-  TimedPath timed;
+  planning::PlanOutcome plan;      // of the last try
+  planning::TimedPath timed;
   Animation animation;
   TuningReport tuning;
   RunSeconds seconds;
@@ -46,7 +46,7 @@ struct RunResult {
 using ProgressFn = std::function<void(const std::string& stage, const std::string& detail)>;
 
 core::Result<RunResult> run(const scenes::Scene& scene, const Cast& cast,
-                            const PlannerSettings& planner_settings, const ProgressFn& progress = {},
-                            const TuningSettings& tuning = {});
+                            const planning::PlannerSettings& planner_settings,
+                            const ProgressFn& progress = {}, const TuningSettings& tuning = {});
 
 }  // namespace eugene::pipeline

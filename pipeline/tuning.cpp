@@ -42,7 +42,7 @@ int hand_slot(BodyChain chain) { return chain == BodyChain::kLeftArm ? 0 : 1; }
 struct ResidualChecker::Impl {
   scenes::CollisionWorld world;
   std::vector<ActorBody> actors;
-  ReducedModel model;
+  planning::ReducedModel model;
   std::vector<Transform> joint_world;  // scratch
 };
 
@@ -54,7 +54,7 @@ ResidualChecker::~ResidualChecker() = default;
 core::Result<ResidualChecker> ResidualChecker::make(const scenes::Scene& scene, const Cast& cast) {
   auto world = scenes::CollisionWorld::build(scene.environment);
   if (!world) return std::unexpected(world.error());
-  auto model = ReducedModel::make(scene, reach_models(cast));
+  auto model = planning::ReducedModel::make(scene, reach_models(cast));
   if (!model) return std::unexpected(model.error());
   std::vector<ActorBody> actors;
   for (const CastMember& member : cast.actors) {
@@ -88,8 +88,8 @@ std::optional<std::string> ResidualChecker::collision(const Animation& animation
   return std::nullopt;
 }
 
-bool ResidualChecker::object_valid(const TimedPath& timed, int frame, const Transform& pose) {
-  Configuration q = timed.frames[frame];
+bool ResidualChecker::object_valid(const planning::TimedPath& timed, int frame, const Transform& pose) {
+  planning::Configuration q = timed.frames[frame];
   q.object_position = pose.translation();
   q.object_rotation = Quat(pose.linear()).normalized();
   return !impl_->model.link_break(q) && !impl_->model.collision(q, false);
@@ -112,7 +112,7 @@ namespace {
 // copy of the frames it touches, so a failed attempt leaves nothing behind.
 class Tuner {
  public:
-  Tuner(Animation& animation, const TimedPath& timed, const Cast& cast, ResidualChecker& checker,
+  Tuner(Animation& animation, const planning::TimedPath& timed, const Cast& cast, ResidualChecker& checker,
         core::Rng& rng, const TuningSettings& settings)
       : animation_(animation),
         timed_(timed),
@@ -397,7 +397,7 @@ class Tuner {
   std::optional<double> swivel(int actor, BodyChain chain, const Block& block) {
     ActorAnimation& animated = animation_.actors[actor];
     HandTrack& hand = animated.hands[hand_slot(chain)];
-    const retarget::SkeletonArm& arm = cast_.actors[actor].arm(hand.grasp.hand);
+    const kinematics::SkeletonArm& arm = cast_.actors[actor].arm(hand.grasp.hand);
     const std::vector<double> original = hand.swivel;
     auto change_by = [&](double delta) -> Change {
       return [&, delta](int f, double w) {
@@ -498,14 +498,14 @@ class Tuner {
 
   std::optional<double> warp_free_arm(int actor, BodyChain chain, const Block& block) {
     ActorAnimation& animated = animation_.actors[actor];
-    const retarget::SkeletonArm& arm =
+    const kinematics::SkeletonArm& arm =
         cast_.actors[actor].arm(chain == BodyChain::kLeftArm ? scenes::Hand::kLeft : scenes::Hand::kRight);
     const std::vector<mocap::Pose> original = animated.clip.frames;
     const int mid = (block.first + block.last) / 2;
-    std::vector<retarget::ArmConfiguration> candidates;
+    std::vector<kinematics::ArmConfiguration> candidates;
     for (int i = 0; i < settings_.random_arm_tries; ++i)
-      candidates.push_back(retarget::random_arm_configuration(arm.chain, rng_));
-    auto distance = [&](const retarget::ArmConfiguration& c) {
+      candidates.push_back(kinematics::random_arm_configuration(arm.chain, rng_));
+    auto distance = [&](const kinematics::ArmConfiguration& c) {
       const mocap::Pose& p = original[mid];
       return core::rotation_angle_between(p.rotations[arm.shoulder], c.shoulder) +
              core::rotation_angle_between(p.rotations[arm.elbow],
@@ -514,7 +514,7 @@ class Tuner {
     };
     std::stable_sort(candidates.begin(), candidates.end(),
                      [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
-    auto warp = [&](const retarget::ArmConfiguration& c, double amount) -> Change {
+    auto warp = [&](const kinematics::ArmConfiguration& c, double amount) -> Change {
       return [&, c, amount](int f, double w) {
         mocap::Pose& pose = animated.clip.frames[f];
         const double t = amount * w;
@@ -533,7 +533,7 @@ class Tuner {
   }
 
   Animation& animation_;
-  const TimedPath& timed_;
+  const planning::TimedPath& timed_;
   const Cast& cast_;
   ResidualChecker& checker_;
   core::Rng& rng_;
@@ -544,8 +544,8 @@ class Tuner {
 
 }  // namespace
 
-TuningReport tune(Animation& animation, const TimedPath& timed, const Cast& cast, ResidualChecker& checker,
-                  core::Rng& rng, const TuningSettings& settings) {
+TuningReport tune(Animation& animation, const planning::TimedPath& timed, const Cast& cast,
+                  ResidualChecker& checker, core::Rng& rng, const TuningSettings& settings) {
   TuningReport report;
   report.colliding_frames_before = count_colliding_frames(animation, checker);
   // Also without collisions: a hand may be off its grasp.

@@ -26,7 +26,7 @@
 #include "pipeline/animate.h"
 #include "pipeline/body_model.h"
 #include "pipeline/cast.h"
-#include "pipeline/reduced_model.h"
+#include "planning/reduced_model.h"
 
 namespace eugene::pipeline {
 
@@ -57,7 +57,7 @@ struct TuningReport {
   int colliding_frames_before = 0;  // frames where any body part of any actor touches the environment
   int colliding_frames_after = 0;
   std::vector<TuningAction> actions;
-  std::vector<int> unsolved_pieces;  // PlannedPath piece indices of unsolved blocks (for recovery)
+  std::vector<int> unsolved_pieces;  // planning::PlannedPath piece indices of unsolved blocks (for recovery)
   bool solved() const { return unsolved_pieces.empty() && colliding_frames_after == 0; }
 };
 
@@ -75,7 +75,7 @@ class ResidualChecker {
                                        std::optional<BodyChain> chain = std::nullopt);
   // True when the object at `pose` [world] touches nothing and every grasp
   // lies in its carrier's reach, the actors being where frame `frame` has them.
-  bool object_valid(const TimedPath& timed, int frame, const core::Transform& pose);
+  bool object_valid(const planning::TimedPath& timed, int frame, const core::Transform& pose);
   const BodyModel& body(int actor) const;
 
  private:
@@ -85,8 +85,8 @@ class ResidualChecker {
 };
 
 // Tunes the animation in place. Deterministic for a given rng state.
-TuningReport tune(Animation& animation, const TimedPath& timed, const Cast& cast, ResidualChecker& checker,
-                  core::Rng& rng, const TuningSettings& settings = {});
+TuningReport tune(Animation& animation, const planning::TimedPath& timed, const Cast& cast,
+                  ResidualChecker& checker, core::Rng& rng, const TuningSettings& settings = {});
 
 // Frames [0, n) where any actor's body touches the environment: the
 // independent dense pass of the result (no margin, every part, every frame).

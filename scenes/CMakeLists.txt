@@ -1,5 +1,3 @@
-eugene_module(scenes eugene_mocap)
-# FCL and assimp stay behind the module's .cpp files (DESIGN §2).
-target_link_libraries(eugene_scenes PRIVATE fcl assimp::assimp)
-target_link_libraries(eugene_scenes PRIVATE yaml-cpp)
-target_link_libraries(eugene_scenes PRIVATE nlohmann_json::nlohmann_json)
+# FCL, assimp, yaml-cpp and nlohmann-json stay behind the module's .cpp files
+# (DESIGN §2); yaml_fields.h, which names yaml-cpp, is private to scenes/.
+eugene_module(scenes PUBLIC eugene_core PRIVATE fcl assimp::assimp yaml-cpp nlohmann_json::nlohmann_json)

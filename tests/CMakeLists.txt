@@ -8,10 +8,13 @@ target_compile_definitions(eugene_test_support PRIVATE EUGENE_SOURCE_DIR_DEFAULT
 
 add_subdirectory(core)
 add_subdirectory(mocap)
-add_subdirectory(retarget)
-add_subdirectory(exporters)
-add_subdirectory(pipeline)
+add_subdirectory(kinematics)
+add_subdirectory(locomotion)
 add_subdirectory(scenes)
+add_subdirectory(planning)
+add_subdirectory(pipeline)
+add_subdirectory(exporters)
+add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(tools)
 

@@ -1,1 +1,1 @@
-eugene_test_suite(app eugene_mocap)
+eugene_test_suite(app eugene_locomotion)

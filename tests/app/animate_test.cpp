@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/pipeline/planning_scene_yaml.h"
+#include "tests/planning/planning_scene_yaml.h"
 #include "tests/support/gltf_json.h"
 #include "tests/support/run_eugene.h"
 #include "tests/support/test_paths.h"

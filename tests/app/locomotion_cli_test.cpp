@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "locomotion/path_spec.h"
 #include "mocap/bvh.h"
-#include "mocap/path_spec.h"
 #include "tests/support/run_eugene.h"
 #include "tests/support/test_paths.h"
 
@@ -42,7 +42,7 @@ TEST(LocomotionCli, FollowsAPathSpecAndWritesTheClipAndItsFigures) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(run.out.empty());
 
-  auto trajectory = mocap::parse_path_spec(text, spec.string(), 30.0);
+  auto trajectory = locomotion::parse_path_spec(text, spec.string(), 30.0);
   ASSERT_TRUE(trajectory) << trajectory.error().what();
   auto bvh = mocap::read_bvh(clip);
   ASSERT_TRUE(bvh) << bvh.error().what();

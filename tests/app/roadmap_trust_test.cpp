@@ -38,7 +38,7 @@ void append(std::string& bytes, T value) {
 
 // The roadmap with a direct edge from its first query node (the start) to its
 // second (the goal) — straight through the piano in mariachi — and a valid
-// checksum (format: pipeline/roadmap_file.h).
+// checksum (format: planning/roadmap_file.h).
 std::string with_forged_edge(const std::string& file) {
   const std::size_t header = 8 + 4 + 8;
   const auto actors = read_at<std::uint32_t>(file, header);

@@ -1,1 +1,4 @@
-eugene_test_suite(exporters eugene_exporters)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+eugene_test_suite(exporters eugene_exporters eugene_render)
+target_include_directories(test_exporters_velocity_space_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(test_exporters_velocity_space_plot PRIVATE opencv_core opencv_imgcodecs)

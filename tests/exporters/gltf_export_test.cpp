@@ -20,9 +20,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/files.h"
-#include "exporters/glb_reader.h"
 #include "mocap/bvh.h"
 #include "mocap/roles.h"
+#include "render/glb_reader.h"
 #include "tests/exporters/assimp_pose.h"
 #include "tests/support/gltf_json.h"
 #include "tests/support/test_paths.h"
@@ -263,7 +263,7 @@ TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
 
     // The cameras come back as they went: eye, view direction, vertical
     // field of view (one looks straight down).
-    const auto rendered = read_gltf_scene(out);
+    const auto rendered = render::read_gltf_scene(out);
     ASSERT_TRUE(rendered.has_value()) << rendered.error().what();
     ASSERT_EQ(rendered->cameras.size(), crowd.scene.cameras.size());
     for (std::size_t c = 0; c < crowd.scene.cameras.size(); ++c) {

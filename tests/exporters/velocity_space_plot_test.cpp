@@ -14,16 +14,16 @@
 namespace eugene::exporters {
 namespace {
 
-mocap::VelocitySpace walking_space() {
+locomotion::VelocitySpace walking_space() {
   core::Rng rng(5);
-  std::vector<mocap::VelocityPoint> points;
+  std::vector<locomotion::VelocityPoint> points;
   for (int i = 0; i < 14; ++i) {
     const double v = rng.uniform(0.5, 1.6), omega = rng.uniform(0.0, 1.1);
     points.push_back({2 * i, v, omega, "walk#" + std::to_string(i)});
     points.push_back({2 * i + 1, v, -omega, "walk#" + std::to_string(i) + "m"});
   }
   points.push_back({100, points[4].v, points[4].omega, "duplicate of 4"});
-  return *mocap::VelocitySpace::build(points);
+  return *locomotion::VelocitySpace::build(points);
 }
 
 // A turn that speeds up and leaves the hull at the end.
@@ -41,7 +41,7 @@ cv::Mat decode(const std::string& png) {
 }
 
 TEST(VelocitySpacePlot, RendersAPngOfTheRequestedSizeWithEveryCycleVisible) {
-  const mocap::VelocitySpace space = walking_space();
+  const locomotion::VelocitySpace space = walking_space();
   VelocityPlotSettings settings;
   settings.width = 900;
   settings.height = 640;
@@ -54,7 +54,7 @@ TEST(VelocitySpacePlot, RendersAPngOfTheRequestedSizeWithEveryCycleVisible) {
   EXPECT_EQ(img.cols, 900);
   EXPECT_EQ(img.rows, 640);
   const VelocityPlotLayout layout = velocity_plot_layout(space, trace(), settings);
-  for (const mocap::VelocityPoint& p : space.points()) {
+  for (const locomotion::VelocityPoint& p : space.points()) {
     const auto [x, y] = layout.pixel(p.v, p.omega);
     ASSERT_TRUE(x >= layout.left && x <= layout.right && y >= layout.top && y <= layout.bottom);
     const cv::Vec3b bgr = img.at<cv::Vec3b>(y, x);
@@ -68,7 +68,7 @@ TEST(VelocitySpacePlot, RendersAPngOfTheRequestedSizeWithEveryCycleVisible) {
 }
 
 TEST(VelocitySpacePlot, SameInputsGiveTheSameBytesAndTheFileHoldsThem) {
-  const mocap::VelocitySpace space = walking_space();
+  const locomotion::VelocitySpace space = walking_space();
   const auto a = render_velocity_space_png(space, trace());
   const auto b = render_velocity_space_png(space, trace());
   ASSERT_TRUE(a && b);
@@ -84,7 +84,7 @@ TEST(VelocitySpacePlot, SameInputsGiveTheSameBytesAndTheFileHoldsThem) {
 }
 
 TEST(VelocitySpacePlot, RefusesBadSizesAndTraces) {
-  const mocap::VelocitySpace space = walking_space();
+  const locomotion::VelocitySpace space = walking_space();
   VelocityPlotSettings tiny;
   tiny.width = 10;
   EXPECT_EQ(render_velocity_space_png(space, {}, tiny).error().code, core::ErrorCode::kBadInput);

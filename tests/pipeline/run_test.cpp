@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <optional>
 
+#include "kinematics/arm_skeleton.h"
+#include "locomotion/quality.h"
 #include "mocap/bvh.h"
-#include "mocap/quality.h"
 #include "pipeline/manipulation.h"
-#include "retarget/arm_skeleton.h"
 #include "scenes/scene_loader.h"
 #include "tests/support/test_paths.h"
 
@@ -37,7 +37,7 @@ double largest_source_step(const std::filesystem::path& library) {
   for (const auto& entry : std::filesystem::directory_iterator(library)) {
     if (entry.path().extension() != ".bvh") continue;
     auto bvh = mocap::read_bvh(entry.path());
-    if (bvh) largest = std::max(largest, mocap::continuity(bvh->clip).max_joint_step_rad);
+    if (bvh) largest = std::max(largest, locomotion::continuity(bvh->clip).max_joint_step_rad);
   }
   return largest;
 }
@@ -58,7 +58,7 @@ TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
   // Learning stops when start and goal connect, which is deterministic; the
   // scene's wall-clock budget would make a loaded test machine fail instead.
   loaded.scene.planning.time_budget = 600;
-  PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
+  planning::PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
   settings.learn_until_connected = true;
   auto result = run(loaded.scene, loaded.cast, settings);
   ASSERT_TRUE(result) << result.error().what();
@@ -76,9 +76,9 @@ TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
     const CastMember& member = loaded.cast.actors[a];
     for (const HandTrack& hand : actor.hands) {
       if (!hand.holds) continue;
-      const retarget::SkeletonArm& arm = member.arm(hand.grasp.hand);
+      const kinematics::SkeletonArm& arm = member.arm(hand.grasp.hand);
       for (int f = 0; f < animation.frame_count(); ++f) {
-        const core::Transform palm = retarget::hand_frame(arm, actor.clip.skeleton, actor.clip.frames[f]);
+        const core::Transform palm = kinematics::hand_frame(arm, actor.clip.skeleton, actor.clip.frames[f]);
         const core::Transform want = palm_world(animation.object[f], hand.grasp);
         ASSERT_LE((palm.translation() - want.translation()).norm(), 1e-3)
             << "actor " << a << " frame " << f << " recorded " << hand.error[f] << " beyond limits "
@@ -89,8 +89,8 @@ TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
             << "actor " << a << " frame " << f;
       }
     }
-    const mocap::Continuity jumps = mocap::continuity(actor.clip);
-    const mocap::Continuity walking = mocap::continuity(actor.locomotion.clip);
+    const locomotion::Continuity jumps = locomotion::continuity(actor.clip);
+    const locomotion::Continuity walking = locomotion::continuity(actor.locomotion.clip);
     std::printf(
         "%s %s: %d frames, largest joint step %.3f rad (%s, frame %d); walk alone %.3f; source %.3f\n",
         c.scene, loaded.scene.actors[a].name.c_str(), animation.frame_count(), jumps.max_joint_step_rad,
@@ -126,9 +126,9 @@ TEST(Manipulation, TargetsTooCloseToTheShoulderAllLandOnTheNearestReachablePoint
   const Loaded loaded = load_builtin("mariachi");
   const CastMember& member = loaded.cast.actors[0];
   const mocap::Skeleton& skeleton = member.library->skeleton();
-  const retarget::SkeletonArm& arm = member.arm(scenes::Hand::kRight);
+  const kinematics::SkeletonArm& arm = member.arm(scenes::Hand::kRight);
   const mocap::Pose rest = mocap::rest_pose(skeleton);
-  const core::Transform chain = retarget::chain_frame(arm, skeleton, rest);
+  const core::Transform chain = kinematics::chain_frame(arm, skeleton, rest);
   const core::Vec3 direction = core::Vec3(1.0, -0.3, -0.6).normalized();  // [chain frame] ahead, out, down
   std::optional<core::Vec3> landed;
   int too_close = 0;
@@ -137,9 +137,9 @@ TEST(Manipulation, TargetsTooCloseToTheShoulderAllLandOnTheNearestReachablePoint
     palm.translation() = chain * (arm.chain.shoulder + d * direction);
     mocap::Pose pose = rest;
     const GraspResult result = solve_grasp(arm, skeleton, palm, 0.0, pose);
-    if (result.status != retarget::ArmIkStatus::kTooClose) continue;
+    if (result.status != kinematics::ArmIkStatus::kTooClose) continue;
     ++too_close;
-    const core::Vec3 reached = retarget::hand_frame(arm, skeleton, pose).translation();
+    const core::Vec3 reached = kinematics::hand_frame(arm, skeleton, pose).translation();
     if (!landed) landed = reached;
     EXPECT_LT((reached - *landed).norm(), 1e-3) << "target " << d << " m from the shoulder";
     EXPECT_GE((reached - palm.translation()).dot(chain.linear() * direction), -1e-6) << d;
@@ -162,7 +162,7 @@ TEST(Run, AnImpossibleTaskSaysWhichStageFailed) {
   }
   loaded.scene.object.goal.translation() = core::Vec3(goal.x, goal.y - 0.35, 1.0);
   loaded.scene.planning.time_budget = 1.0;
-  PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
+  planning::PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
   settings.learn_until_connected = true;
   auto result = run(loaded.scene, loaded.cast, settings);
   ASSERT_TRUE(result) << result.error().what();

@@ -1,0 +1,1 @@
+eugene_module(kinematics PUBLIC eugene_mocap)

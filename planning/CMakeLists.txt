@@ -1,0 +1,1 @@
+eugene_module(planning PUBLIC eugene_scenes eugene_locomotion)

@@ -1,0 +1,103 @@
+#pragma once
+// The reduced model the planner searches (thesis 3.4, 4.3.3.1; DESIGN §4):
+// per actor a vertical cylinder on the floor (x, y, θ), the carried object with
+// its full geometry in its free DOF (x, y, z, yaw when kept horizontal, else
+// 6 DOF), and the non-rigid link from each carrier to its grasp frames
+// (planning/reach.h).
+//
+// Not thread-safe: the model owns the collision probes its queries move.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/geometry.h"
+#include "planning/pose2.h"
+#include "planning/reach.h"
+#include "scenes/scene.h"
+
+namespace eugene::planning {
+
+// One configuration of the whole system.
+struct Configuration {
+  std::vector<Pose2> actors;                            // per actor [m, world floor], heading [rad]
+  core::Vec3 object_position = core::Vec3::Zero();      // [m, world] object frame origin
+  core::Quat object_rotation = core::Quat::Identity();  // object frame → world; yaw only when kept horizontal
+};
+
+// Two things that overlap, for messages ("waiter" vs "wall_north").
+struct Contact {
+  std::string first, second;
+};
+
+// A grasp frame outside its hand's shell.
+struct LinkBreak {
+  int actor = 0;
+  scenes::Hand hand = scenes::Hand::kLeft;
+  double margin = 0.0;  // [m] negative: how far outside the shell
+  std::string describe(const scenes::Scene& scene) const;
+};
+
+struct ModelSettings {
+  // [m] the planner's cylinders and primitive object parts are inflated by
+  // this much, so motion between two checked samples cannot graze an obstacle.
+  double collision_margin = 0.005;
+  // [rad] 6-DOF objects are sampled within this tilt of their start attitude.
+  double max_tilt = 0.5;
+  std::string validate() const;
+};
+
+class ReducedModel {
+ public:
+  // One reach model per actor (same order as scene.actors). kBadInput when a
+  // shape, a grasp's actor index or a reach model is unusable.
+  static core::Result<ReducedModel> make(const scenes::Scene& scene, std::vector<ReachModel> reach,
+                                         const ModelSettings& settings = {});
+  ReducedModel(ReducedModel&&) noexcept;
+  ReducedModel& operator=(ReducedModel&&) noexcept;
+  ~ReducedModel();
+
+  const scenes::Scene& scene() const;
+  const std::vector<ReachModel>& reach() const;
+  const ModelSettings& settings() const;
+  bool keep_horizontal() const;
+  int actor_count() const;
+  // [m] largest distance of an object part's bounding box corner from the
+  // object origin: turns the object's rotation into a length.
+  double object_radius() const;
+  // The actors holding the object (an actor with at least one grasp).
+  const std::vector<int>& carriers() const;
+  // [m, world] axis-aligned box of the environment (and every start and goal),
+  // where samples are drawn.
+  const core::Vec3& bounds_min() const;
+  const core::Vec3& bounds_max() const;
+
+  Configuration start() const;  // from the scene
+  Configuration goal() const;
+
+  core::Transform object_pose(const Configuration& q) const;  // object frame → world
+  // [m, world] palm position of a grasp at q.
+  core::Vec3 grasp_position(const Configuration& q, const scenes::Grasp& grasp) const;
+
+  // The first overlap found, in this order: actor–environment, actor–actor,
+  // object–environment, object–non-carrier actor. nullopt when free. `margin`
+  // false checks the nominal geometry (for independent verification).
+  std::optional<Contact> collision(const Configuration& q, bool with_margin = true);
+  // Whether actor `actor` alone at `base` overlaps the environment (margin included).
+  bool actor_collides(int actor, const Pose2& base);
+  // The grasp with the smallest margin when any is outside its shell.
+  std::optional<LinkBreak> link_break(const Configuration& q) const;
+  bool valid(const Configuration& q) { return !link_break(q) && !collision(q); }
+
+ private:
+  struct Impl;
+  explicit ReducedModel(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Yaw [rad] of a rotation about world Z (the heading of its X axis).
+double yaw_of(const core::Quat& rotation);
+
+}  // namespace eugene::planning

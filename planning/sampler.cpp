@@ -1,0 +1,210 @@
+#include "planning/sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace eugene::planning {
+namespace {
+
+using core::Quat;
+using core::Vec3;
+
+constexpr int kPalmTries = 16;                // rejection draws of a palm position inside one shell
+constexpr int kBridgeTries = 20;              // bridge segments tried per gap sample
+constexpr double kBridgeReach = 0.5;          // [m] a gap is at most 2 (radius + this) wide
+constexpr double kBridgeHeadingSpread = 0.3;  // [rad] around the gap's direction
+
+Quat yaw_rotation(double yaw) { return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())); }
+
+Quat draw_rotation(const ReducedModel& model, const Quat& start_tilt, core::Rng& rng) {
+  const Quat yaw = yaw_rotation(rng.uniform(-core::kPi, core::kPi));
+  if (model.keep_horizontal()) return yaw;
+  Vec3 axis(rng.normal(), rng.normal(), rng.normal());
+  if (axis.norm() < 1e-9) axis = Vec3::UnitZ();
+  const Quat tilt(Eigen::AngleAxisd(rng.uniform(0.0, model.settings().max_tilt), axis.normalized()));
+  return (yaw * tilt * start_tilt).normalized();
+}
+
+// A palm position [m, base frame] inside the shell at the given height, or nullopt.
+std::optional<Vec3> draw_palm(const HandShell& shell, double z, core::Rng& rng) {
+  for (int i = 0; i < kPalmTries; ++i) {
+    const Vec3 palm(rng.uniform(shell.min_forward, shell.shoulder.x() + shell.r_max),
+                    rng.uniform(shell.shoulder.y() - shell.r_max, shell.shoulder.y() + shell.r_max), z);
+    if (shell.contains(palm)) return palm;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string SamplerSettings::validate() const {
+  if (!(heading_spread >= 0 && heading_spread <= core::kPi)) return "heading_spread must be in [0, pi]";
+  if (attempts < 1) return "attempts must be at least 1";
+  if (!(bridge_fraction >= 0 && bridge_fraction <= 1)) return "bridge_fraction must be in [0, 1]";
+  return {};
+}
+
+namespace {
+
+// A base pose inside a narrow gap of the environment (bridge test, Hsu et
+// al. 2003): the actor's cylinder is free at the midpoint of a short segment
+// whose two ends collide; the heading runs along the gap, across the segment.
+std::optional<Pose2> bridge_pose(ReducedModel& model, int actor, const Vec3& lo, const Vec3& hi,
+                                 core::Rng& rng) {
+  const double radius = model.scene().actors[actor].radius;
+  for (int i = 0; i < kBridgeTries; ++i) {
+    const double x = rng.uniform(lo.x(), hi.x()), y = rng.uniform(lo.y(), hi.y());
+    const double across = rng.uniform(-core::kPi, core::kPi);
+    const double half = radius + rng.uniform(0.0, kBridgeReach);
+    const double dx = half * std::cos(across), dy = half * std::sin(across);
+    if (!model.actor_collides(actor, Pose2{x - dx, y - dy, 0.0})) continue;
+    if (!model.actor_collides(actor, Pose2{x + dx, y + dy, 0.0})) continue;
+    if (model.actor_collides(actor, Pose2{x, y, 0.0})) continue;
+    const double along = across + (rng.uniform() < 0.5 ? 0.5 : -0.5) * core::kPi;
+    return Pose2{x, y, core::wrap_angle(along + rng.uniform(-kBridgeHeadingSpread, kBridgeHeadingSpread))};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Configuration sample_between(const ReducedModel& model, const Configuration& a, const Configuration& b,
+                             core::Rng& rng) {
+  constexpr double kPositionSpread = 0.25;  // [m]
+  constexpr double kHeadingSpread = 0.3;    // [rad]
+  std::vector<int> group = model.carriers();
+  if (group.empty()) group = {0};
+  const auto centre = [&](const Configuration& c) {
+    core::Vec2 sum = core::Vec2::Zero();
+    for (int i : group) sum += core::Vec2(c.actors[i].x, c.actors[i].y);
+    return core::Vec2(sum / static_cast<double>(group.size()));
+  };
+  const core::Vec2 from = centre(a), to = centre(b);
+  const core::Vec2 chord = to - from;
+  const core::Vec2 target = 0.5 * (from + to) + core::Vec2(rng.uniform(-kPositionSpread, kPositionSpread),
+                                                           rng.uniform(-kPositionSpread, kPositionSpread));
+  // The group's mean heading at a turned onto the line a → b (the object's
+  // yaw when the group faces opposite ways and has no mean heading).
+  double heading = yaw_of(a.object_rotation);
+  {
+    core::Vec2 sum = core::Vec2::Zero();
+    for (int i : group) sum += core::Vec2(std::cos(a.actors[i].theta), std::sin(a.actors[i].theta));
+    if (sum.squaredNorm() > 1e-12) heading = std::atan2(sum.y(), sum.x());
+  }
+  const double along = chord.squaredNorm() > 0 ? std::atan2(chord.y(), chord.x()) : heading;
+  const double turn = core::wrap_angle(along - heading + rng.uniform(-kHeadingSpread, kHeadingSpread));
+  const Eigen::Rotation2Dd rotation(turn);
+  // Only the group and the object move; other actors stay where a has them.
+  Configuration q = a;
+  for (int i : group) {
+    Pose2& actor = q.actors[i];
+    const core::Vec2 p = target + rotation * (core::Vec2(actor.x, actor.y) - from);
+    actor = Pose2{p.x(), p.y(), core::wrap_angle(actor.theta + turn)};
+  }
+  const core::Vec2 o = target + rotation * (a.object_position.head<2>() - from);
+  q.object_position = Vec3(o.x(), o.y(), a.object_position.z());
+  q.object_rotation = (yaw_rotation(turn) * a.object_rotation).normalized();
+  return q;
+}
+
+std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSettings& settings,
+                                           core::Rng& rng) {
+  const scenes::Scene& scene = model.scene();
+  const Configuration start = model.start();
+  const double start_yaw = yaw_of(start.object_rotation);
+  const Quat start_tilt = (yaw_rotation(-start_yaw) * start.object_rotation).normalized();
+  const Vec3& lo = model.bounds_min();
+  const Vec3& hi = model.bounds_max();
+  const auto relative_heading = [&](int a) { return start.actors[a].theta - start_yaw; };
+  const auto spread = [&] { return rng.uniform(-settings.heading_spread, settings.heading_spread); };
+  // Several carriers walk side by side: their headings relative to the
+  // object share one offset and each departs from it by at most a quarter
+  // of the spread (independent offsets put porters at angles to each other
+  // that local paths rarely join).
+  const bool several = model.carriers().size() > 1;
+  const auto own_offset = [&] {
+    return rng.uniform(-settings.heading_spread / 4, settings.heading_spread / 4);
+  };
+
+  for (int attempt = 0; attempt < settings.attempts; ++attempt) {
+    Configuration q;
+    q.actors.resize(scene.actors.size());
+    int anchored = -1;    // a carrier placed first, in a gap, when the bridge draw is taken
+    double shared = 0.0;  // [rad] the carriers' common heading offset, when several
+    if (!model.carriers().empty() && rng.uniform() < settings.bridge_fraction) {
+      anchored = model.carriers()[rng.below(model.carriers().size())];
+      const auto base = bridge_pose(model, anchored, lo, hi, rng);
+      if (!base) continue;
+      q.actors[anchored] = *base;
+      // The object follows the anchored carrier: its yaw from the start's
+      // relative heading, its position from a palm drawn inside the shell.
+      const double offset = spread();
+      shared = -offset;
+      const Quat yaw = yaw_rotation(base->theta - relative_heading(anchored) + offset);
+      // A tilted object keeps the drawn tilt, about the yaw tied to the carrier.
+      const auto tilted = [&] {
+        const Quat drawn = draw_rotation(model, start_tilt, rng);
+        return (yaw * (yaw_rotation(-yaw_of(drawn)) * drawn)).normalized();
+      };
+      q.object_rotation = model.keep_horizontal() ? yaw : tilted();
+      const auto grasp = std::find_if(scene.object.grasps.begin(), scene.object.grasps.end(),
+                                      [&](const scenes::Grasp& g) { return g.actor == anchored; });
+      const HandShell& shell = model.reach()[anchored].hand(grasp->hand);
+      const auto palm = draw_palm(shell, rng.uniform(shell.z_min, shell.z_max), rng);
+      if (!palm) continue;
+      const double c = std::cos(base->theta), s = std::sin(base->theta);
+      const Vec3 palm_world(base->x + c * palm->x() - s * palm->y(), base->y + s * palm->x() + c * palm->y(),
+                            palm->z());
+      q.object_position = palm_world - q.object_rotation * grasp->frame.translation();
+    } else {
+      q.object_rotation = draw_rotation(model, start_tilt, rng);
+      double z_lo = -std::numeric_limits<double>::infinity(), z_hi = std::numeric_limits<double>::infinity();
+      for (const scenes::Grasp& grasp : scene.object.grasps) {
+        const double dz = (q.object_rotation * grasp.frame.translation()).z();
+        const HandShell& shell = model.reach()[grasp.actor].hand(grasp.hand);
+        z_lo = std::max(z_lo, shell.z_min - dz);
+        z_hi = std::min(z_hi, shell.z_max - dz);
+      }
+      if (scene.object.grasps.empty()) z_lo = lo.z(), z_hi = hi.z();
+      if (!(z_lo < z_hi)) continue;
+      q.object_position =
+          Vec3(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()), rng.uniform(z_lo, z_hi));
+    }
+    const double yaw = yaw_of(q.object_rotation);
+    if (several && anchored < 0) shared = spread();
+
+    bool placed = true;
+    for (int a = 0; a < static_cast<int>(scene.actors.size()) && placed; ++a) {
+      if (a == anchored) continue;
+      const auto grasp = std::find_if(scene.object.grasps.begin(), scene.object.grasps.end(),
+                                      [&](const scenes::Grasp& g) { return g.actor == a; });
+      if (grasp == scene.object.grasps.end()) {
+        const double r = scene.actors[a].radius;
+        q.actors[a] = Pose2{rng.uniform(lo.x() + r, std::max(lo.x() + r, hi.x() - r)),
+                            rng.uniform(lo.y() + r, std::max(lo.y() + r, hi.y() - r)),
+                            rng.uniform(-core::kPi, core::kPi)};
+        continue;
+      }
+      // The heading it had relative to the object at the start faces its
+      // grasp points; the palm is then placed inside its shell and the base
+      // follows from it.
+      const double theta =
+          core::wrap_angle(yaw + relative_heading(a) + (several ? shared + own_offset() : spread()));
+      const Vec3 palm_world = q.object_position + q.object_rotation * grasp->frame.translation();
+      const auto palm = draw_palm(model.reach()[a].hand(grasp->hand), palm_world.z(), rng);
+      if (!palm) {
+        placed = false;
+        break;
+      }
+      const double c = std::cos(theta), s = std::sin(theta);
+      q.actors[a] = Pose2{palm_world.x() - (c * palm->x() - s * palm->y()),
+                          palm_world.y() - (s * palm->x() + c * palm->y()), theta};
+    }
+    if (!placed || model.link_break(q)) continue;
+    return q;
+  }
+  return std::nullopt;
+}
+
+}  // namespace eugene::planning

@@ -1,1 +1,0 @@
-eugene_module(retarget eugene_mocap)

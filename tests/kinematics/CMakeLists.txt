@@ -1,0 +1,1 @@
+eugene_test_suite(kinematics eugene_kinematics eugene_gaitgen)

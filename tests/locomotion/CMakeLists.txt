@@ -1,0 +1,1 @@
+eugene_test_suite(locomotion eugene_locomotion)

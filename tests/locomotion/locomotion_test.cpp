@@ -1,0 +1,284 @@
+#include "locomotion/locomotion.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "locomotion/blend.h"
+#include "locomotion/path_spec.h"
+#include "locomotion/quality.h"
+#include "mocap/bvh.h"
+#include "tests/support/test_paths.h"
+
+namespace eugene::locomotion {
+namespace {
+
+// A library loaded once; null (with a failure) when it does not load.
+const MotionLibrary* loaded(const core::Result<MotionLibrary>& library) {
+  if (library) return &*library;
+  ADD_FAILURE() << library.error().what();
+  return nullptr;
+}
+
+const MotionLibrary* bandai() {
+  static const auto library = MotionLibrary::load(testing::shared_dir() / "mocap" / "bandai-namco-2");
+  return loaded(library);
+}
+
+Trajectory path(const std::string& spec) {
+  auto trajectory = parse_path_spec(spec, "test.path", 30.0);
+  EXPECT_TRUE(trajectory) << trajectory.error().what();
+  return *trajectory;
+}
+
+// A trajectory of constant (v, ω) from the origin along +X.
+Trajectory constant_velocity(double v, double omega, double seconds, double fps = 30.0) {
+  Trajectory t;
+  t.fps = fps;
+  const int frames = static_cast<int>(seconds * fps) + 1;
+  for (int f = 0; f < frames; ++f) {
+    const double time = f / fps;
+    TrajectorySample s;
+    s.heading = omega * time;
+    s.position = std::abs(omega) < 1e-12
+                     ? core::Vec2(v * time, 0.0)
+                     : core::Vec2(v / omega * std::sin(s.heading), v / omega * (1.0 - std::cos(s.heading)));
+    s.v = v;
+    s.omega = omega;
+    t.samples.push_back(s);
+  }
+  return t;
+}
+
+// Largest frame-to-frame local rotation change over a library's source clips
+// (read once per library).
+double source_max_joint_step(const std::filesystem::path& library_dir) {
+  static std::map<std::filesystem::path, double> known;
+  if (const auto it = known.find(library_dir); it != known.end()) return it->second;
+  double& step = known[library_dir];
+  for (const auto& entry : std::filesystem::directory_iterator(library_dir)) {
+    if (entry.path().extension() != ".bvh") continue;
+    auto bvh = mocap::read_bvh(entry.path());
+    if (bvh) step = std::max(step, continuity(bvh->clip).max_joint_step_rad);
+  }
+  return step;
+}
+
+TEST(Locomotion, RefusesInvalidTrajectoriesNamingTheFrame) {
+  EUGENE_REQUIRE_SHARED();
+  Trajectory t = constant_velocity(1.0, 0.0, 2.0);
+  t.samples[7].omega = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_NE(bandai(), nullptr);
+  auto result = animate_locomotion(t, *bandai());
+  ASSERT_FALSE(result);
+  EXPECT_EQ(result.error().code, core::ErrorCode::kBadInput);
+  EXPECT_NE(result.error().message.find("frame 7"), std::string::npos) << result.error().message;
+
+  t = constant_velocity(1.0, 0.0, 2.0);
+  t.samples[12].position.x() += 1.0;  // a teleport
+  result = animate_locomotion(t, *bandai());
+  ASSERT_FALSE(result);
+  EXPECT_NE(result.error().message.find("frame 12"), std::string::npos) << result.error().message;
+  EXPECT_NE(result.error().message.find("jump"), std::string::npos) << result.error().message;
+}
+
+TEST(Locomotion, ACyclesOwnVelocityReproducesItsJointRotations) {
+  EUGENE_REQUIRE_SHARED();
+  ASSERT_NE(bandai(), nullptr);
+  const MotionLibrary& library = *bandai();
+  // The straightest cycle: its own point of the velocity space, weight 1.
+  int best = 0;
+  for (int i = 0; i < static_cast<int>(library.cycles().size()); ++i) {
+    if (std::abs(library.cycles()[i].omega) < std::abs(library.cycles()[best].omega)) best = i;
+  }
+  const LibraryCycle& cycle = library.cycles()[best];
+  LocomotionSettings settings;
+  settings.foot_locking = false;
+  auto result = animate_locomotion(constant_velocity(cycle.v, cycle.omega, 4.0), library, settings);
+  ASSERT_TRUE(result) << result.error().what();
+  // Phase advances at this cycle's own cadence.
+  EXPECT_NEAR(result->report.max_play_rate, 1.0, 0.05);
+  const int joints = library.joint_count();
+  const int n = library.phase_samples();
+  double worst = 0.0;
+  for (int f = 0; f < result->clip.frame_count(); ++f) {
+    const double position = result->phase[f] * n;
+    const int k0 = static_cast<int>(position) % n;
+    const int k1 = (k0 + 1) % n;
+    const double a = position - std::floor(position);
+    for (int j = 0; j < joints; ++j) {
+      if (j == library.roles().pelvis) continue;
+      if (std::find(library.pelvis_ancestors().begin(), library.pelvis_ancestors().end(), j) !=
+          library.pelvis_ancestors().end())
+        continue;
+      const core::Quat expected = cycle.rotations[k0 * joints + j].slerp(a, cycle.rotations[k1 * joints + j]);
+      worst = std::max(worst, core::rotation_angle_between(expected, result->clip.frames[f].rotations[j]));
+    }
+  }
+  EXPECT_LT(worst, core::deg_to_rad(0.5));
+}
+
+// DESIGN §5 skate with per-joint contacts: horizontal motion of each joint
+// between consecutive frames on which that joint is planted [mm/frame].
+struct JointSkate {
+  double mean_mm = 0.0, max_mm = 0.0;
+};
+JointSkate per_joint_skate(const LocomotionResult& r, const mocap::JointRoles& roles) {
+  const std::vector<std::pair<int, const std::vector<unsigned char>*>> joints = {
+      {roles.left_leg.ankle, &r.left_heel},
+      {roles.left_leg.toe, &r.left_toe},
+      {roles.right_leg.ankle, &r.right_heel},
+      {roles.right_leg.toe, &r.right_toe}};
+  std::vector<core::Vec3> now, before;
+  JointSkate skate;
+  int count = 0;
+  for (int f = 0; f < r.clip.frame_count(); ++f) {
+    joint_positions(r.clip.skeleton, r.clip.frames[f], now);
+    for (const auto& [joint, flags] : joints) {
+      if (f == 0 || joint < 0 || !(*flags)[f] || !(*flags)[f - 1]) continue;
+      const double slide = 1000.0 * (now[joint] - before[joint]).head<2>().norm();
+      skate.mean_mm += slide;
+      skate.max_mm = std::max(skate.max_mm, slide);
+      ++count;
+    }
+    before = now;
+  }
+  skate.mean_mm /= std::max(1, count);
+  return skate;
+}
+
+// The largest frame-to-frame move [mm/frame, 3-D] that foot locking adds to
+// an ankle or toe beyond the blended motion's own, where a pin, a lift or a
+// turn would make the foot jump. Frame pairs on which the joint is held on
+// its pin do not count: there locking takes the blend's own slide away.
+double largest_foot_step_added(const LocomotionResult& unlocked, const LocomotionResult& locked,
+                               const mocap::JointRoles& roles) {
+  const std::pair<int, const std::vector<unsigned char>*> joints[] = {
+      {roles.left_leg.ankle, &locked.left_heel},
+      {roles.left_leg.toe, &locked.left_toe},
+      {roles.right_leg.ankle, &locked.right_heel},
+      {roles.right_leg.toe, &locked.right_toe}};
+  std::vector<core::Vec3> a0, a1, b0, b1;
+  double largest = 0.0;
+  for (int f = 1; f < locked.clip.frame_count(); ++f) {
+    joint_positions(unlocked.clip.skeleton, unlocked.clip.frames[f - 1], a0);
+    joint_positions(unlocked.clip.skeleton, unlocked.clip.frames[f], a1);
+    joint_positions(locked.clip.skeleton, locked.clip.frames[f - 1], b0);
+    joint_positions(locked.clip.skeleton, locked.clip.frames[f], b1);
+    for (const auto& [joint, held] : joints) {
+      if (joint < 0 || ((*held)[f - 1] && (*held)[f])) continue;
+      largest = std::max(largest, 1000.0 * ((b1[joint] - b0[joint]) - (a1[joint] - a0[joint])).norm());
+    }
+  }
+  return largest;
+}
+
+struct Scenario {
+  const char* name;
+  const char* spec;
+};
+
+const MotionLibrary* own_library() {
+  static const auto library = MotionLibrary::load(testing::source_dir() / "assets" / "motion");
+  return loaded(library);
+}
+
+enum class Library { kBandai, kOwn };
+
+class Figures : public ::testing::TestWithParam<std::tuple<Library, Scenario>> {};
+
+TEST_P(Figures, MeetTheDesignQualityFigures) {
+  const auto& [which, scenario] = GetParam();
+  if (which == Library::kBandai) EUGENE_REQUIRE_SHARED();
+  const MotionLibrary* chosen = which == Library::kBandai ? bandai() : own_library();
+  ASSERT_NE(chosen, nullptr);
+  const MotionLibrary& library = *chosen;
+  const Trajectory trajectory = path(scenario.spec);
+  auto result = animate_locomotion(trajectory, library);
+  ASSERT_TRUE(result) << result.error().what();
+  const mocap::Clip& clip = result->clip;
+  ASSERT_EQ(clip.frame_count(), trajectory.frame_count());
+  const FootSkate foot = foot_skate(clip, library.roles(), result->left_contact, result->right_contact);
+  const JointSkate skate = per_joint_skate(*result, library.roles());
+  // The DESIGN §5 contacts: low and slow joints of the motion before locking
+  // (the motion the controller makes with locking off).
+  const FootSkate design_skate = foot_skate(clip, library.roles(), result->design_contacts);
+  LocomotionSettings unlocked_settings;
+  unlocked_settings.foot_locking = false;
+  auto unlocked = animate_locomotion(trajectory, library, unlocked_settings);
+  ASSERT_TRUE(unlocked) << unlocked.error().what();
+  EXPECT_EQ(detect_contacts(unlocked->clip, library.roles()).left_toe, result->design_contacts.left_toe);
+  EXPECT_EQ(detect_contacts(unlocked->clip, library.roles()).right_heel, result->design_contacts.right_heel);
+  const double lock_jump = largest_foot_step_added(*unlocked, *result, library.roles());
+  const PathError path_err = path_error(clip, library.roles(), trajectory);
+  const Continuity cont = continuity(clip);
+  const ContactHeight height =
+      contact_height(clip, library.roles(), result->left_contact, result->right_contact,
+                     library.ankle_rest_height(), library.toe_rest_height());
+  const double source_step =
+      source_max_joint_step(which == Library::kBandai ? testing::shared_dir() / "mocap" / "bandai-namco-2"
+                                                      : testing::source_dir() / "assets" / "motion");
+  const LocomotionReport& r = result->report;
+  std::printf(
+      "%-10s skate mean %.2f max %.2f mm/frame (DESIGN contacts %.2f %.2f, per foot %.2f %.2f) | path rms "
+      "%.2f max %.2f cm, heading "
+      "%.2f deg | step %.3f rad "
+      "(source %.3f) | contact height %.1f mm | outside %d clamped %d rate %.2f..%.2f rest %d reach-clamped "
+      "%d "
+      "max corr %.1f mm | lock adds up to %.1f mm/frame\n",
+      scenario.name, skate.mean_mm, skate.max_mm, design_skate.mean_mm, design_skate.max_mm, foot.mean_mm,
+      foot.max_mm, path_err.rms_cm, path_err.max_cm, path_err.max_heading_deg, cont.max_joint_step_rad,
+      source_step, 1000 * height.max_abs_error_m, r.outside_hull_frames, r.play_rate_clamped_frames,
+      r.min_play_rate, r.max_play_rate, r.rest_frames, r.foot_lock.reach_clamped,
+      1000 * r.foot_lock.max_correction, lock_jump);
+  // DESIGN §5 targets. Skate is measured twice: on the joints while pinned
+  // (the contacts the motion was built with) and on the DESIGN §5 contacts
+  // detected on the motion before locking (low and slow joints), which also
+  // count a heel rolling up about the toe while still near the floor.
+  EXPECT_LE(skate.mean_mm, 1.0);
+  EXPECT_LE(skate.max_mm, 5.0);
+  EXPECT_LE(design_skate.mean_mm, 1.0);
+  EXPECT_LE(design_skate.max_mm, 5.0);
+  EXPECT_LE(path_err.rms_cm, 2.0);
+  EXPECT_LE(path_err.max_cm, 5.0);
+  EXPECT_LE(path_err.max_heading_deg, 3.0);
+  EXPECT_LE(cont.max_joint_step_rad, 3.0 * source_step);
+  EXPECT_LE(height.max_abs_error_m, 0.015);
+  // The cadence stays within the velocity space's play-rate bounds, also
+  // starting and stopping (the stride shortens instead).
+  const VelocitySpaceSettings& bounds = library.velocity_space().settings();
+  EXPECT_GE(r.min_play_rate, bounds.min_play_rate - 1e-9);
+  EXPECT_LE(r.max_play_rate, bounds.max_play_rate + 1e-9);
+  // Held at today's level so it cannot get worse: the most locking adds to
+  // a free foot joint's own motion in one frame. The largest (35 mm, Bandai
+  // Namco at 1.2 m/s) is the last frame, where the blend's own heel jumps back
+  // 32 mm and the locked toe stays down; elsewhere it is a heel catching up
+  // with its captured roll after rising gradually, or the correction of a
+  // contact going to the next one's across a short swing.
+  EXPECT_LE(lock_jump, 36.0);
+}
+
+const Scenario kPaths[] = {
+    {"straight08", "speed 0.8\nstraight 8\n"},
+    {"straight12", "speed 1.2\nstraight 10\n"},
+    {"straight15", "speed 1.5\nstraight 10\n"},
+    {"arcL15", "speed 1.0\nstraight 1\narc 1.5 180\nstraight 1\n"},
+    {"arcR15", "speed 1.0\nstraight 1\narc 1.5 -180\nstraight 1\n"},
+    {"arcL4", "speed 1.0\nstraight 1\narc 4 90\nstraight 1\n"},
+    {"arcR4", "speed 1.0\nstraight 1\narc 4 -90\nstraight 1\n"},
+    {"scurve", "speed 1.0\nstraight 1\nscurve 8 2\nstraight 1\n"},
+    {"startstop", "speed 1.2\naccel 0.8\nfrom_rest\nto_rest\nhold 1\nstraight 8\nhold 1\n"}};
+
+INSTANTIATE_TEST_SUITE_P(Paths, Figures,
+                         ::testing::Combine(::testing::Values(Library::kBandai, Library::kOwn),
+                                            ::testing::ValuesIn(kPaths)),
+                         [](const ::testing::TestParamInfo<std::tuple<Library, Scenario>>& param) {
+                           const char* library =
+                               std::get<0>(param.param) == Library::kBandai ? "bandai" : "own";
+                           return std::string(library) + "_" + std::get<1>(param.param).name;
+                         });
+
+}  // namespace
+}  // namespace eugene::locomotion

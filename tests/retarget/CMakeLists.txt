@@ -1,1 +1,0 @@
-eugene_test_suite(retarget eugene_retarget eugene_gaitgen)
