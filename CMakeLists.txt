@@ -48,6 +48,13 @@ find_package(yaml-cpp 0.7 REQUIRED)
 
 include(cmake/EugeneModule.cmake)
 
+# Eugene finds its data at run time in share/eugene beside or above the
+# executable (core/data_dir.h): the build tree links it there, an install
+# copies it under the prefix.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/eugene)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${PROJECT_BINARY_DIR}/share/eugene/assets SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tools/blender ${PROJECT_BINARY_DIR}/share/eugene/blender SYMBOLIC)
+
 # Modules, in their one-way order of use (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(mocap)
@@ -58,6 +65,7 @@ add_subdirectory(planning)
 add_subdirectory(pipeline)
 add_subdirectory(exporters)
 add_subdirectory(render)
+add_subdirectory(jobs)
 add_subdirectory(app)
 add_subdirectory(tools)
 
@@ -73,3 +81,7 @@ if(EUGENE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+install(TARGETS eugene RUNTIME DESTINATION bin)
+install(DIRECTORY assets/ DESTINATION share/eugene/assets)
+install(DIRECTORY tools/blender/ DESTINATION share/eugene/blender)

@@ -10,6 +10,7 @@
 
 #include "app/args.h"
 #include "app/commands.h"
+#include "jobs/builtin_scenes.h"
 #include "render/frames.h"
 #include "render/glb_reader.h"
 #include "render/renderer.h"
@@ -85,9 +86,7 @@ core::Result<scenes::Camera> named_camera(const Args& args, const std::string& n
                           "; --scene SCENE takes a scene file's)",
                       input_file.string());
   }
-  fs::path file = *scene_arg;
-  if (!fs::is_regular_file(file) && file.extension().empty())
-    file = fs::path(EUGENE_ASSETS_DIR) / "scenes" / (*scene_arg + ".yaml");
+  const fs::path file = jobs::scene_file(*scene_arg);
   auto scene = scenes::load_scene(file);
   if (!scene) return std::unexpected(scene.error());
   for (const scenes::Camera& camera : scene->cameras)

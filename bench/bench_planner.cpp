@@ -56,7 +56,7 @@ void learning(benchmark::State& state, MakeScene make_scene) {
     planning::PlannerSettings settings;
     settings.learn_until_connected = state.range(0) != 0;
     auto planner = planning::Planner::make(s, planning::default_reach(s), settings);
-    auto outcome = planner->plan();
+    auto outcome = planner->plan(s.seed);
     found += outcome->found;
     nodes += outcome->roadmap.nodes;
     edges += outcome->roadmap.edges;
@@ -227,7 +227,7 @@ void BM_EugeneApartmentQuery(benchmark::State& state) {
     std::filesystem::remove(learnt);
     const scenes::Scene s = apartment(kTasks[0]);
     auto planner = planning::Planner::make(s, planning::default_reach(s), settings);
-    if (!planner || !planner->plan()) std::abort();
+    if (!planner || !planner->plan(s.seed)) std::abort();
   }
   std::vector<double> seconds;
   int found = 0, queries = 0;
@@ -240,9 +240,9 @@ void BM_EugeneApartmentQuery(benchmark::State& state) {
     settings.learn_until_connected = true;
     std::filesystem::copy_file(learnt, file, std::filesystem::copy_options::overwrite_existing);
     auto planner = planning::Planner::make(s, planning::default_reach(s), settings);
-    auto outcome = planner->plan();
-    const auto& t = outcome->timings;
-    seconds.push_back(t.learning + t.query + t.shortcut);
+    core::StageContext context;
+    auto outcome = planner->plan(s.seed, context);
+    seconds.push_back(context.seconds("roadmap_learning") + context.seconds("path"));
     state.SetIterationTime(seconds.back());
     found += outcome->found && outcome->roadmap_note == "loaded";
     ++queries;
@@ -269,10 +269,11 @@ void BM_EugeneNarrowDoorsSeeds(benchmark::State& state) {
       planning::PlannerSettings settings;
       settings.learn_until_connected = true;
       auto planner = planning::Planner::make(s, planning::default_reach(s), settings);
-      auto outcome = planner->plan();
+      core::StageContext context;
+      auto outcome = planner->plan(s.seed, context);
       found += outcome->found;
       if (!outcome->found) failed += " " + std::to_string(seed);
-      learning.push_back(outcome->timings.learning);
+      learning.push_back(context.seconds("roadmap_learning"));
       nodes.push_back(outcome->roadmap.nodes);
     }
   }
@@ -293,7 +294,8 @@ BENCHMARK(BM_EugeneNarrowDoorsSeeds)->Arg(100)->Unit(benchmark::kSecond)->Iterat
 
 // SE(2) for the waiter, R³ and SO(2) for the tray's position and yaw.
 struct OmplProblem {
-  std::unique_ptr<planning::ReducedModel> model;
+  std::shared_ptr<const planning::ReducedModel> model;
+  std::unique_ptr<planning::ModelData> data;
   og::SimpleSetupPtr setup;
 };
 
@@ -311,8 +313,8 @@ planning::Configuration to_configuration(const ob::State* state) {
 
 OmplProblem ompl_problem(const scenes::Scene& s) {
   OmplProblem problem;
-  problem.model = std::make_unique<planning::ReducedModel>(
-      std::move(*planning::ReducedModel::make(s, planning::default_reach(s))));
+  problem.model = std::move(*planning::ReducedModel::make(s, planning::default_reach(s)));
+  problem.data = std::make_unique<planning::ModelData>(std::move(*planning::ModelData::make(*problem.model)));
   auto se2 = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds floor(2);
   floor.setLow(0, problem.model->bounds_min().x()), floor.setHigh(0, problem.model->bounds_max().x());
@@ -328,9 +330,10 @@ OmplProblem ompl_problem(const scenes::Scene& s) {
   space->addSubspace(r3, 1.0);
   space->addSubspace(std::make_shared<ob::SO2StateSpace>(), problem.model->object_radius());
   problem.setup = std::make_shared<og::SimpleSetup>(space);
-  planning::ReducedModel* model = problem.model.get();
+  const planning::ReducedModel* model = problem.model.get();
+  planning::ModelData* data = problem.data.get();
   problem.setup->setStateValidityChecker(
-      [model](const ob::State* state) { return model->valid(to_configuration(state)); });
+      [data](const ob::State* state) { return data->valid(to_configuration(state)); });
   problem.setup->getSpaceInformation()->setStateValidityCheckingResolution(s.planning.resolution /
                                                                            space->getMaximumExtent());
   ob::ScopedState<> start(space), goal(space);

@@ -27,17 +27,18 @@ function(eugene_test_suite name)
     set(target test_${name}_${stem})
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE eugene_test_support ${ARGN} GTest::gtest_main GTest::gmock)
-    set(labels "")
+    # LABELS first, and only when there is one: the discovery script flattens
+    # the ENVIRONMENT list, whose second entry would otherwise swallow the
+    # next property's name, and drops an empty value.
+    set(properties "")
     if(stem MATCHES "^(${EUGENE_BAD_INPUT_TESTS})$")
-      set(labels "bad-input")
+      list(APPEND properties LABELS bad-input)
       set_property(GLOBAL APPEND PROPERTY EUGENE_BAD_INPUT_TARGETS ${target})
     endif()
     gtest_discover_tests(${target}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       DISCOVERY_TIMEOUT 60
-      # LABELS first: the discovery script flattens the ENVIRONMENT list, whose
-      # second entry would otherwise swallow the next property's name.
-      PROPERTIES LABELS "${labels}"
+      PROPERTIES ${properties}
                  ENVIRONMENT "EUGENE_SOURCE_DIR=${PROJECT_SOURCE_DIR};EUGENE_BINARY_DIR=${PROJECT_BINARY_DIR}")
   endforeach()
 endfunction()

@@ -1,5 +1,7 @@
 #include "exporters/fbx_export.h"
 
+#include "core/data_dir.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -29,7 +31,8 @@ namespace fs = std::filesystem;
 using core::ErrorCode;
 using core::fail;
 
-const fs::path kScript = fs::path(EUGENE_BLENDER_SCRIPTS_DIR) / "glb_to_fbx.py";
+// Found at run time, beside the installed or built executable (core/data_dir.h).
+fs::path script() { return core::data_dir() / "blender" / "glb_to_fbx.py"; }
 constexpr std::string_view kDoneMarker = "glb_to_fbx: frames ";
 constexpr std::string_view kFbxMagic = "Kaydara FBX Binary";
 // Blender prints a few lines per object; the tail is where its errors are.
@@ -139,7 +142,7 @@ std::string exact_decimal(double value) {
 
 bool fbx_export_available() {
   std::error_code ec;
-  return find_blender().has_value() && fs::is_regular_file(kScript, ec);
+  return find_blender().has_value() && fs::is_regular_file(script(), ec);
 }
 
 core::Result<void> write_fbx(const fs::path& glb, const fs::path& out_fbx, double fps) {
@@ -150,8 +153,9 @@ core::Result<void> write_fbx(const fs::path& glb, const fs::path& out_fbx, doubl
                 out_fbx.string());
   }
   std::error_code ec;
-  if (!fs::is_regular_file(kScript, ec))
-    return fail(ErrorCode::kInternal, "the Blender script is missing: " + kScript.string(), out_fbx.string());
+  if (!fs::is_regular_file(script(), ec))
+    return fail(ErrorCode::kInternal, "the Blender script is missing: " + script().string(),
+                out_fbx.string());
   if (!(std::isfinite(fps) && fps > 0.0))
     return fail(ErrorCode::kInternal, "fps must be positive, got " + exact_decimal(fps), out_fbx.string());
   if (!fs::is_regular_file(glb, ec)) return fail(ErrorCode::kMissingInput, "no such GLB file", glb.string());
@@ -179,7 +183,7 @@ core::Result<void> write_fbx(const fs::path& glb, const fs::path& out_fbx, doubl
   // equal scenes give equal bytes.
   const auto finished =
       run(*blender,
-          {"-b", "--factory-startup", "--python-exit-code", "1", "--python", kScript.string(), "--",
+          {"-b", "--factory-startup", "--python-exit-code", "1", "--python", script().string(), "--",
            fs::absolute(glb).string(), fs::absolute(temp).string(), exact_decimal(fps)},
           {"PYTHONHASHSEED=0"});
   if (!finished) return discard(finished.error());

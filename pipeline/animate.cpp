@@ -1,18 +1,11 @@
 #include "pipeline/animate.h"
 
 #include <algorithm>
-#include <chrono>
 
-#include "pipeline/manipulation.h"
+#include "kinematics/grasp.h"
 
 namespace eugene::pipeline {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point begin) {
-  return std::chrono::duration<double>(Clock::now() - begin).count();
-}
 
 int hand_index(scenes::Hand hand) { return hand == scenes::Hand::kLeft ? 0 : 1; }
 
@@ -30,7 +23,7 @@ int HandTrack::frames_beyond_limits() const {
 }
 
 core::Result<Animation> animate(const planning::TimedPath& timed, const scenes::Scene& scene,
-                                const Cast& cast, StageSeconds* seconds) {
+                                const Cast& cast, core::StageContext& context) {
   Animation animation;
   animation.fps = timed.fps;
   for (const planning::Configuration& q : timed.frames) {
@@ -39,20 +32,23 @@ core::Result<Animation> animate(const planning::TimedPath& timed, const scenes::
     pose.translation() = q.object_position;
     animation.object.push_back(pose);
   }
-  auto begin = Clock::now();
-  for (std::size_t a = 0; a < scene.actors.size(); ++a) {
-    auto locomotion = locomotion::animate_locomotion(timed.actors[a], *cast.actors[a].library);
-    if (!locomotion) return std::unexpected(locomotion.error());
-    ActorAnimation actor;
-    actor.clip = locomotion->clip;
-    actor.clip.name = scene.actors[a].name;
-    actor.locomotion = std::move(*locomotion);
-    animation.actors.push_back(std::move(actor));
+  {
+    const auto timer = context.time("locomotion");
+    for (std::size_t a = 0; a < scene.actors.size(); ++a) {
+      auto actor = cast.actor(static_cast<int>(a)).animate(timed.actors[a]);
+      if (!actor) return std::unexpected(actor.error());
+      actor->clip.name = scene.actors[a].name;
+      animation.actors.push_back(std::move(*actor));
+    }
   }
-  if (seconds) seconds->locomotion = seconds_since(begin);
 
-  begin = Clock::now();
+  const auto timer = context.time("manipulation");
   for (const scenes::Grasp& grasp : scene.object.grasps) {
+    if (cast.actor(grasp.actor).arm(grasp.hand) == nullptr) {
+      return core::bad_input(scene.file.string(), scene.object.line,
+                             "object: '" + scene.actors[grasp.actor].name + "' has no arm for its " +
+                                 (grasp.hand == scenes::Hand::kLeft ? "left" : "right") + " grasp");
+    }
     HandTrack& hand = animation.actors[grasp.actor].hands[hand_index(grasp.hand)];
     hand.holds = true;
     hand.grasp = grasp;
@@ -70,26 +66,25 @@ core::Result<Animation> animate(const planning::TimedPath& timed, const scenes::
     for (auto& hand : actor.hands)
       if (hand.holds) bridge_infeasible_runs(animation, cast, static_cast<int>(a), hand, 0, frames - 1);
   }
-  if (seconds) seconds->manipulation = seconds_since(begin);
   return animation;
 }
 
 void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame) {
   ActorAnimation& animated = animation.actors[actor];
-  const CastMember& member = cast.actors[actor];
+  const Actor& member = cast.actor(actor);
   const mocap::Skeleton& skeleton = animated.clip.skeleton;
   std::vector<core::Transform> previous;
   if (frame > 0) mocap::forward_kinematics(skeleton, animated.clip.frames[frame - 1], previous);
   for (int h = 0; h < 2; ++h) {
     HandTrack& hand = animated.hands[h];
     if (!hand.holds) continue;
-    const kinematics::SkeletonArm& arm = member.arm(hand.grasp.hand);
+    const kinematics::SkeletonArm& arm = *member.arm(hand.grasp.hand);
     const core::Transform palm = palm_world(animation.object[frame], hand.grasp);
     mocap::Pose& pose = animated.clip.frames[frame];
     // Elbow-down to begin with, then where the elbow was.
-    const GraspResult result =
-        frame > 0 ? follow_grasp(arm, skeleton, palm, previous[arm.elbow].translation(), pose)
-                  : solve_grasp(arm, skeleton, palm, 0.0, pose);
+    const kinematics::GraspResult result =
+        frame > 0 ? kinematics::follow_grasp(arm, skeleton, palm, previous[arm.elbow].translation(), pose)
+                  : kinematics::solve_grasp(arm, skeleton, palm, 0.0, pose);
     hand.swivel[frame] = result.swivel;
     hand.error[frame] = result.error;
     hand.beyond_limits[frame] = result.status == kinematics::ArmIkStatus::kNoFeasibleSwivel;
@@ -103,7 +98,7 @@ void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame
 void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, HandTrack& hand, int from,
                             int to) {
   ActorAnimation& animated = animation.actors[actor];
-  const kinematics::SkeletonArm& arm = cast.actors[actor].arm(hand.grasp.hand);
+  const kinematics::SkeletonArm& arm = *cast.actor(actor).arm(hand.grasp.hand);
   const int frames = animation.frame_count();
   const int end = std::min(frames - 1, to);
   for (int first = std::max(0, from); first <= end;) {
@@ -120,9 +115,9 @@ void bridge_infeasible_runs(Animation& animation, const Cast& cast, int actor, H
     const double after = last + 1 < frames ? hand.swivel[last + 1] : before;
     for (int f = first; f <= last; ++f) {
       const double t = static_cast<double>(f - first + 1) / (last - first + 2);
-      const GraspResult result =
-          solve_grasp(arm, animated.clip.skeleton, palm_world(animation.object[f], hand.grasp),
-                      (1 - t) * before + t * after, animated.clip.frames[f], true);
+      const kinematics::GraspResult result =
+          kinematics::solve_grasp(arm, animated.clip.skeleton, palm_world(animation.object[f], hand.grasp),
+                                  (1 - t) * before + t * after, animated.clip.frames[f], true);
       hand.swivel[f] = result.swivel;
       hand.error[f] = result.error;
     }

@@ -5,11 +5,12 @@
 // the roadmap edges of the stretch it lies on and plan again, at most
 // planning.max_tries times.
 
-#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/stage.h"
 #include "pipeline/animate.h"
 #include "pipeline/cast.h"
 #include "pipeline/tuning.h"
@@ -18,17 +19,6 @@
 #include "scenes/scene.h"
 
 namespace eugene::pipeline {
-
-// [s] wall clock per stage, summed over the tries, in the rows of the
-// thesis' Tables 4.2–4.6. For reports only.
-struct RunSeconds {
-  double roadmap_load = 0.0, roadmap_learning = 0.0, path = 0.0, trajectory = 0.0, locomotion = 0.0,
-         manipulation = 0.0, residual_collisions = 0.0;
-  double total() const {
-    return roadmap_load + roadmap_learning + path + trajectory + locomotion + manipulation +
-           residual_collisions;
-  }
-};
 
 struct RunResult {
   bool ok = false;
@@ -40,13 +30,15 @@ struct RunResult {
   planning::TimedPath timed;
   Animation animation;
   TuningReport tuning;
-  RunSeconds seconds;
 };
 
-using ProgressFn = std::function<void(const std::string& stage, const std::string& detail)>;
-
+// On the run's one reduced model of the scene (pipeline/cast.h). Progress and
+// the seconds of every stage, summed over the tries, go to the context, in
+// the rows of the thesis' Tables 4.2–4.6: "roadmap_load", "roadmap_learning",
+// "path", "trajectory", "locomotion", "manipulation", "residual_collisions".
 core::Result<RunResult> run(const scenes::Scene& scene, const Cast& cast,
-                            const planning::PlannerSettings& planner_settings,
-                            const ProgressFn& progress = {}, const TuningSettings& tuning = {});
+                            std::shared_ptr<const planning::ReducedModel> model,
+                            const planning::PlannerSettings& planner_settings, core::StageContext& context,
+                            const TuningSettings& tuning = {});
 
 }  // namespace eugene::pipeline

@@ -5,7 +5,7 @@
 #include <functional>
 #include <set>
 
-#include "pipeline/manipulation.h"
+#include "kinematics/grasp.h"
 #include "scenes/collision_world.h"
 
 namespace eugene::pipeline {
@@ -40,9 +40,9 @@ int hand_slot(BodyChain chain) { return chain == BodyChain::kLeftArm ? 0 : 1; }
 }  // namespace
 
 struct ResidualChecker::Impl {
-  scenes::CollisionWorld world;
+  std::shared_ptr<const planning::ReducedModel> model;  // its world is the environment
+  planning::ModelData data;
   std::vector<ActorBody> actors;
-  planning::ReducedModel model;
   std::vector<Transform> joint_world;  // scratch
 };
 
@@ -51,16 +51,13 @@ ResidualChecker::ResidualChecker(ResidualChecker&&) noexcept = default;
 ResidualChecker& ResidualChecker::operator=(ResidualChecker&&) noexcept = default;
 ResidualChecker::~ResidualChecker() = default;
 
-core::Result<ResidualChecker> ResidualChecker::make(const scenes::Scene& scene, const Cast& cast) {
-  auto world = scenes::CollisionWorld::build(scene.environment);
-  if (!world) return std::unexpected(world.error());
-  auto model = planning::ReducedModel::make(scene, reach_models(cast));
-  if (!model) return std::unexpected(model.error());
+core::Result<ResidualChecker> ResidualChecker::make(const Cast& cast,
+                                                    std::shared_ptr<const planning::ReducedModel> model) {
+  auto data = planning::ModelData::make(*model);
+  if (!data) return std::unexpected(data.error());
   std::vector<ActorBody> actors;
-  for (const CastMember& member : cast.actors) {
-    auto body = BodyModel::fit(member.library->skeleton(), member.library->roles());
-    if (!body) return std::unexpected(body.error());
-    ActorBody actor{std::move(*body), {}};
+  for (const auto& member : cast.actors) {
+    ActorBody actor{member->body(), {}};
     for (int p = 0; p < static_cast<int>(actor.body.parts().size()); ++p) {
       auto probe = scenes::Probe::make(actor.body.capsule(p));
       if (!probe) return std::unexpected(probe.error());
@@ -69,7 +66,7 @@ core::Result<ResidualChecker> ResidualChecker::make(const scenes::Scene& scene, 
     actors.push_back(std::move(actor));
   }
   return ResidualChecker(
-      std::make_unique<Impl>(Impl{std::move(*world), std::move(actors), std::move(*model), {}}));
+      std::make_unique<Impl>(Impl{std::move(model), std::move(*data), std::move(actors), {}}));
 }
 
 const BodyModel& ResidualChecker::body(int actor) const { return impl_->actors[actor].body; }
@@ -81,7 +78,8 @@ std::optional<std::string> ResidualChecker::collision(const Animation& animation
   ActorBody& body = impl_->actors[actor];
   for (int p = 0; p < static_cast<int>(body.probes.size()); ++p) {
     if (chain && body.body.parts()[p].chain != *chain) continue;
-    if (auto hit = impl_->world.collides(body.probes[p], body.body.part_pose(p, impl_->joint_world))) {
+    if (auto hit =
+            impl_->model->world().collides(body.probes[p], body.body.part_pose(p, impl_->joint_world))) {
       return std::string(*hit);
     }
   }
@@ -92,7 +90,7 @@ bool ResidualChecker::object_valid(const planning::TimedPath& timed, int frame, 
   planning::Configuration q = timed.frames[frame];
   q.object_position = pose.translation();
   q.object_rotation = Quat(pose.linear()).normalized();
-  return !impl_->model.link_break(q) && !impl_->model.collision(q, false);
+  return !impl_->model->link_break(q) && !impl_->data.collision(q, false);
 }
 
 int count_colliding_frames(const Animation& animation, ResidualChecker& checker) {
@@ -331,7 +329,8 @@ class Tuner {
   bool no_new_pop(int first, int last, const std::vector<std::vector<double>>& before) const {
     const std::vector<std::vector<double>> after = largest_steps(first, last);
     for (std::size_t a = 0; a < after.size(); ++a) {
-      const double walk = animation_.actors[a].locomotion.report.max_joint_step_rad;
+      const auto& walked = animation_.actors[a].locomotion;
+      const double walk = walked ? walked->report.max_joint_step_rad : 0.0;
       for (std::size_t j = 0; j < after[a].size(); ++j)
         if (after[a][j] > std::max(before[a][j], walk) + 1e-9) return false;
     }
@@ -397,13 +396,13 @@ class Tuner {
   std::optional<double> swivel(int actor, BodyChain chain, const Block& block) {
     ActorAnimation& animated = animation_.actors[actor];
     HandTrack& hand = animated.hands[hand_slot(chain)];
-    const kinematics::SkeletonArm& arm = cast_.actors[actor].arm(hand.grasp.hand);
+    const kinematics::SkeletonArm& arm = *cast_.actor(actor).arm(hand.grasp.hand);
     const std::vector<double> original = hand.swivel;
     auto change_by = [&](double delta) -> Change {
       return [&, delta](int f, double w) {
-        const GraspResult result =
-            solve_grasp(arm, animated.clip.skeleton, palm_world(animation_.object[f], hand.grasp),
-                        original[f] + delta * w, animated.clip.frames[f]);
+        const kinematics::GraspResult result =
+            kinematics::solve_grasp(arm, animated.clip.skeleton, palm_world(animation_.object[f], hand.grasp),
+                                    original[f] + delta * w, animated.clip.frames[f]);
         hand.swivel[f] = result.swivel;
         hand.error[f] = result.error;
         return true;
@@ -421,7 +420,7 @@ class Tuner {
 
   std::optional<double> bend_spine(int actor, const Block& block) {
     ActorAnimation& animated = animation_.actors[actor];
-    const mocap::JointRoles& roles = cast_.actors[actor].library->roles();
+    const mocap::JointRoles& roles = cast_.actor(actor).roles();
     std::vector<int> joints = roles.spine;
     if (roles.neck >= 0) joints.push_back(roles.neck);
     if (roles.head >= 0) joints.push_back(roles.head);
@@ -498,8 +497,10 @@ class Tuner {
 
   std::optional<double> warp_free_arm(int actor, BodyChain chain, const Block& block) {
     ActorAnimation& animated = animation_.actors[actor];
-    const kinematics::SkeletonArm& arm =
-        cast_.actors[actor].arm(chain == BodyChain::kLeftArm ? scenes::Hand::kLeft : scenes::Hand::kRight);
+    const kinematics::SkeletonArm* free_arm =
+        cast_.actor(actor).arm(chain == BodyChain::kLeftArm ? scenes::Hand::kLeft : scenes::Hand::kRight);
+    if (free_arm == nullptr) return std::nullopt;
+    const kinematics::SkeletonArm& arm = *free_arm;
     const std::vector<mocap::Pose> original = animated.clip.frames;
     const int mid = (block.first + block.last) / 2;
     std::vector<kinematics::ArmConfiguration> candidates;

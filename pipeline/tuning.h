@@ -61,10 +61,11 @@ struct TuningReport {
   bool solved() const { return unsolved_pieces.empty() && colliding_frames_after == 0; }
 };
 
-// The environment and every actor's body, prepared once per scene.
+// The environment (the run's reduced model's world) and every actor's body.
 class ResidualChecker {
  public:
-  static core::Result<ResidualChecker> make(const scenes::Scene& scene, const Cast& cast);
+  static core::Result<ResidualChecker> make(const Cast& cast,
+                                            std::shared_ptr<const planning::ReducedModel> model);
   ResidualChecker(ResidualChecker&&) noexcept;
   ResidualChecker& operator=(ResidualChecker&&) noexcept;
   ~ResidualChecker();

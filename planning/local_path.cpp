@@ -39,15 +39,19 @@ std::string PathSettings::validate() const {
   return {};
 }
 
+Steering PathSettings::steering_of(int actor) const {
+  return actor >= 0 && actor < static_cast<int>(steering.size()) ? steering[actor] : Steering::kForwardBezier;
+}
+
 std::optional<LocalPath> LocalPath::steer(const Configuration& from, const Configuration& to,
                                           const PathSettings& settings, double object_radius) {
   LocalPath path;
   path.from_ = from, path.to_ = to, path.object_radius_ = object_radius;
   for (int c : settings.object_carriers)
     if (c >= 0 && c < static_cast<int>(from.actors.size())) path.carriers_.push_back(c);
-  const BezierSettings bezier{settings.kappa_max, settings.bending_weight};
   const double min_cos = std::cos(settings.max_end_angle);
   for (std::size_t a = 0; a < from.actors.size(); ++a) {
+    if (settings.steering_of(static_cast<int>(a)) != Steering::kForwardBezier) continue;
     const Pose2 &p = from.actors[a], &r = to.actors[a];
     const double dx = r.x - p.x, dy = r.y - p.y, chord = std::hypot(dx, dy);
     if (chord < 1e-9) {
@@ -59,7 +63,8 @@ std::optional<LocalPath> LocalPath::steer(const Configuration& from, const Confi
   }
   double actors = 0.0;
   for (std::size_t a = 0; a < from.actors.size(); ++a) {
-    auto curve = steer_bezier(from.actors[a], to.actors[a], bezier);
+    auto curve = steer_actor(settings.steering_of(static_cast<int>(a)), from.actors[a], to.actors[a],
+                             settings.kappa_max, settings.bending_weight);
     if (!curve) return std::nullopt;
     actors += curve->length();
     path.extent_ = std::max(path.extent_, curve->length());
@@ -85,10 +90,7 @@ Configuration LocalPath::at(double s) const {
   if (s == 1.0) return to_;
   Configuration q;
   q.actors.reserve(curves_.size());
-  for (const BezierCurve& curve : curves_) {
-    const CurvePoint p = curve.at_length(s * curve.length());
-    q.actors.push_back(Pose2{p.position.x(), p.position.y(), p.heading});
-  }
+  for (const ActorCurve& curve : curves_) q.actors.push_back(curve.at_length(s * curve.length()));
   if (carriers_.empty()) {
     q.object_position = (1 - s) * from_.object_position + s * to_.object_position;
     q.object_rotation = from_.object_rotation.slerp(s, to_.object_rotation).normalized();
@@ -123,7 +125,7 @@ double largest_chord(const Configuration& a, const Configuration& b) {
   return chord;
 }
 
-bool path_valid(ReducedModel& model, const LocalPath& path, double resolution) {
+bool path_valid(ModelData& data, const LocalPath& path, double resolution) {
   const int n = path.steps(resolution);
   // Bisection order: n/2 first, then the quarters, ... (each interior index
   // once), so that a blocked path is usually found after a few samples.
@@ -132,7 +134,7 @@ bool path_valid(ReducedModel& model, const LocalPath& path, double resolution) {
   for (int k = top; k >= 1; k /= 2) {
     for (int i = k; i < n; i += 2 * k) {
       const Configuration q = path.at(static_cast<double>(i) / n);
-      if (model.link_break(q) || model.collision(q)) return false;
+      if (data.model().link_break(q) || data.collision(q)) return false;
     }
   }
   return true;

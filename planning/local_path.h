@@ -1,6 +1,7 @@
 #pragma once
-// Local paths of the reduced model (thesis 4.3.3.1): each actor follows a
-// forward-only cubic Bézier curve (planning/bezier_steering.h), the object a
+// Local paths of the reduced model (thesis 4.3.3.1): each actor follows the
+// piece of its steering method (planning/actor_curve.h: a forward-only cubic
+// Bézier curve for a walker), the object a
 // straight line in its configuration space (position lerp, rotation slerp —
 // a yaw-only rotation stays yaw-only), all driven by one normalised parameter
 // s ∈ [0, 1] (actors at the same fraction of their curve's length). A local
@@ -18,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "planning/bezier_steering.h"
+#include "planning/actor_curve.h"
 #include "planning/reduced_model.h"
 
 namespace eugene::planning {
@@ -36,6 +37,10 @@ struct PathSettings {
   // Actors whose mean floor frame the object's straight line is taken in;
   // empty for the world frame (no carrier).
   std::vector<int> object_carriers;
+  // Each actor's steering method, in scene order; actors beyond the list
+  // walk (forward Bézier). The end-angle test applies to walkers only.
+  std::vector<Steering> steering;
+  Steering steering_of(int actor) const;
   std::string validate() const;  // empty when usable
 };
 
@@ -48,7 +53,7 @@ class LocalPath {
 
   const Configuration& from() const { return from_; }
   const Configuration& to() const { return to_; }
-  const std::vector<BezierCurve>& curves() const { return curves_; }  // per actor
+  const std::vector<ActorCurve>& curves() const { return curves_; }  // per actor
 
   // The configuration at s ∈ [0, 1] (clamped); exact at both ends.
   Configuration at(double s) const;
@@ -61,7 +66,7 @@ class LocalPath {
 
  private:
   Configuration from_, to_;
-  std::vector<BezierCurve> curves_;
+  std::vector<ActorCurve> curves_;
   std::vector<int> carriers_;
   // With carriers: the object's pose in their floor frame at from and at to.
   std::array<core::Vec3, 2> object_in_carriers_{};
@@ -81,6 +86,6 @@ double largest_chord(const Configuration& a, const Configuration& b);
 // is free of collision (with the model's margin); the ends are taken as
 // checked. Samples are visited in bisection order, the link (cheap) before
 // the collision check, so a blocked path is usually found after a few.
-bool path_valid(ReducedModel& model, const LocalPath& path, double resolution);
+bool path_valid(ModelData& data, const LocalPath& path, double resolution);
 
 }  // namespace eugene::planning

@@ -10,10 +10,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 const char* stop_name(LearnStop stop) {
   switch (stop) {
     case LearnStop::kUseless:
@@ -44,7 +40,9 @@ std::vector<ReachModel> default_reach(const scenes::Scene& scene) {
 }
 
 struct Planner::Impl {
-  ReducedModel model;
+  std::shared_ptr<const ReducedModel> shared;
+  ModelData data;
+  const ReducedModel& model;
   PlannerSettings settings;
   LearnSettings learn;
   Roadmap roadmap;
@@ -62,7 +60,8 @@ struct Planner::Impl {
   // local path is valid replace the stretch between them.
   PlannedPath shortcut(PlannedPath path, const Forbidden& forbidden, core::Rng& rng);
   int query_node(VisibilityPrm& prm, const Configuration& q);
-  void search(PlanOutcome& outcome, const Forbidden& forbidden);
+  void search(PlanOutcome& outcome, const Forbidden& forbidden, std::uint64_t seed,
+              core::StageContext& context);
 };
 
 PlannedPath Planner::Impl::path_of(const std::vector<int>& nodes) const {
@@ -99,7 +98,7 @@ PlannedPath Planner::Impl::shortcut(PlannedPath path, const Forbidden& forbidden
     for (std::size_t k = i; k < j; ++k) stretch += path.pieces[k].cost();
     auto direct = LocalPath::steer(path.waypoints[i], path.waypoints[j], learn.path, model.object_radius());
     if (!direct || !(direct->cost() < stretch - 1e-9)) continue;
-    if (!path_valid(model, *direct, learn.path.resolution)) continue;
+    if (!path_valid(data, *direct, learn.path.resolution)) continue;
     path.cost += direct->cost() - stretch;
     path.waypoints.erase(path.waypoints.begin() + i + 1, path.waypoints.begin() + j);
     path.nodes.erase(path.nodes.begin() + i + 1, path.nodes.begin() + j);
@@ -117,12 +116,13 @@ int Planner::Impl::query_node(VisibilityPrm& prm, const Configuration& q) {
   return prm.add_query(q);
 }
 
-void Planner::Impl::search(PlanOutcome& outcome, const Forbidden& forbidden) {
+void Planner::Impl::search(PlanOutcome& outcome, const Forbidden& forbidden, std::uint64_t seed,
+                           core::StageContext& context) {
+  const auto timer = context.time("path");
   const Configuration& goal = roadmap.nodes()[goal_node].q;
   const auto heuristic = [&](int node) {
     return cost_lower_bound(roadmap.nodes()[node].q, goal, learn.path, model.object_radius());
   };
-  auto t0 = Clock::now();
   std::optional<std::vector<int>> nodes;
   for (;;) {
     Forbidden avoided = forbidden;
@@ -137,8 +137,8 @@ void Planner::Impl::search(PlanOutcome& outcome, const Forbidden& forbidden) {
       const Configuration& to = roadmap.nodes()[edge.second].q;
       auto piece = LocalPath::steer(from, to, learn.path, model.object_radius());
       // path_valid samples the interior; the ends are the file's nodes, checked here.
-      const auto free = [&](const Configuration& q) { return !model.link_break(q) && !model.collision(q); };
-      if (piece && free(from) && free(to) && path_valid(model, *piece, learn.path.resolution)) {
+      const auto free = [&](const Configuration& q) { return data.valid(q); };
+      if (piece && free(from) && free(to) && path_valid(data, *piece, learn.path.resolution)) {
         verified.insert(edge);
       } else {
         invalid.insert(edge);
@@ -147,7 +147,6 @@ void Planner::Impl::search(PlanOutcome& outcome, const Forbidden& forbidden) {
     }
     if (clean) break;
   }
-  outcome.timings.query = seconds_since(t0);
   outcome.roadmap = roadmap.stats();
   if (!nodes) {
     outcome.found = false;
@@ -165,10 +164,8 @@ void Planner::Impl::search(PlanOutcome& outcome, const Forbidden& forbidden) {
   outcome.found = true;
   outcome.reason.clear();
   outcome.roadmap_path = path_of(*nodes);
-  t0 = Clock::now();
-  core::Rng rng = core::Rng::stream(model.scene().seed, "shortcut", static_cast<int>(forbidden.size()));
+  core::Rng rng = core::Rng::stream(seed, "shortcut", static_cast<int>(forbidden.size()));
   outcome.path = shortcut(outcome.roadmap_path, forbidden, rng);
-  outcome.timings.shortcut = seconds_since(t0);
 }
 
 Planner::Planner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -176,8 +173,9 @@ Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
 Planner::~Planner() = default;
 
-core::Result<Planner> Planner::make(const scenes::Scene& scene, std::vector<ReachModel> reach,
+core::Result<Planner> Planner::make(std::shared_ptr<const ReducedModel> model,
                                     const PlannerSettings& settings) {
+  const scenes::Scene& scene = model->scene();
   PlannerSettings s = settings;
   s.path.resolution = scene.planning.resolution;
   if (auto reason = s.validate(); !reason.empty()) {
@@ -198,15 +196,34 @@ core::Result<Planner> Planner::make(const scenes::Scene& scene, std::vector<Reac
     return core::fail(core::ErrorCode::kBadInput, "planning: time_budget must be positive",
                       scene.file.string());
   }
-  auto model = ReducedModel::make(scene, std::move(reach), s.model);
-  if (!model) return std::unexpected(model.error());
   learn.path.object_carriers = model->carriers();
-  auto impl = std::make_unique<Impl>(Impl{std::move(*model), s, learn, {}, 0, -1, -1});
+  auto data = ModelData::make(*model);
+  if (!data) return std::unexpected(data.error());
+  const ReducedModel& constant = *model;
+  auto impl =
+      std::make_unique<Impl>(Impl{std::move(model), std::move(*data), constant, s, learn, {}, 0, -1, -1});
   impl->key = roadmap_key(impl->model, impl->learn);
   return Planner(std::move(impl));
 }
 
-core::Result<PlanOutcome> Planner::plan() {
+core::Result<Planner> Planner::make(const scenes::Scene& scene, std::vector<ReachModel> reach,
+                                    const PlannerSettings& settings) {
+  auto model = ReducedModel::make(scene, std::move(reach), settings.model);
+  if (!model) return std::unexpected(model.error());
+  return make(std::move(*model), settings);
+}
+
+core::Result<PlanOutcome> Planner::plan(std::uint64_t seed) {
+  core::StageContext discarded;
+  return plan(seed, discarded);
+}
+
+core::Result<PlanOutcome> Planner::replan(const Forbidden& forbidden, std::uint64_t seed) {
+  core::StageContext discarded;
+  return replan(forbidden, seed, discarded);
+}
+
+core::Result<PlanOutcome> Planner::plan(std::uint64_t seed, core::StageContext& context) {
   Impl& m = *impl_;
   PlanOutcome outcome;
   const auto t0 = Clock::now();
@@ -220,7 +237,7 @@ core::Result<PlanOutcome> Planner::plan() {
       outcome.reason = std::string("no path: the ") + label + " breaks the link: " + broken->describe(scene);
       return outcome;
     }
-    if (auto contact = m.model.collision(*q)) {
+    if (auto contact = m.data.collision(*q)) {
       outcome.reason = std::string("no path: at the ") + label + " '" + contact->first + "' is within " +
                        std::to_string(m.model.settings().collision_margin) + " m of '" + contact->second +
                        "'";
@@ -228,7 +245,7 @@ core::Result<PlanOutcome> Planner::plan() {
     }
   }
 
-  const auto t_load = Clock::now();
+  std::optional<core::StageContext::ScopedTimer> timer(context.time("roadmap_load"));
   bool loaded = false;
   if (!m.settings.roadmap_file.empty()) {
     LoadedRoadmap file = load_roadmap(m.settings.roadmap_file, m.key, m.model.actor_count());
@@ -239,10 +256,10 @@ core::Result<PlanOutcome> Planner::plan() {
   } else {
     outcome.roadmap_note = "learnt";
   }
-  outcome.timings.load = seconds_since(t_load);
-  const auto t_learning = Clock::now();
+  timer.reset();
+  timer.emplace(context.time("roadmap_learning"));
 
-  VisibilityPrm prm(m.model, m.roadmap, m.learn);
+  VisibilityPrm prm(m.data, m.roadmap, m.learn);
   const int nodes_before = static_cast<int>(m.roadmap.nodes().size());
   m.start_node = m.query_node(prm, start);
   m.goal_node = m.query_node(prm, goal);
@@ -257,7 +274,7 @@ core::Result<PlanOutcome> Planner::plan() {
     // within the time budget.
     for (int round = 0; m.settings.learn_until_connected || round < m.settings.learning_rounds; ++round) {
       const auto stream = static_cast<int>((nodes_before + 7919LL * round) % std::numeric_limits<int>::max());
-      core::Rng rng = core::Rng::stream(scene.seed, "plan", stream);
+      core::Rng rng = core::Rng::stream(seed, "plan", stream);
       const std::size_t nodes_at_round = m.roadmap.nodes().size();
       const LearnReport report = prm.learn(rng, deadline, until);
       outcome.learning.samples += report.samples;
@@ -270,9 +287,9 @@ core::Result<PlanOutcome> Planner::plan() {
       if (m.roadmap.nodes().size() == nodes_at_round) break;
     }
   }
-  outcome.timings.learning = seconds_since(t_learning);
+  timer.reset();
 
-  m.search(outcome, {});
+  m.search(outcome, {}, seed, context);
   if (!outcome.found)
     outcome.reason += "; learning stopped at " + std::string(stop_name(outcome.learning.stop));
   if (!m.invalid.empty()) {
@@ -287,31 +304,33 @@ core::Result<PlanOutcome> Planner::plan() {
   return outcome;
 }
 
-core::Result<PlanOutcome> Planner::replan(const Forbidden& forbidden) {
+core::Result<PlanOutcome> Planner::replan(const Forbidden& forbidden, std::uint64_t seed,
+                                          core::StageContext& context) {
   Impl& m = *impl_;
   if (m.start_node < 0) return core::fail(core::ErrorCode::kInternal, "replan before plan");
   PlanOutcome outcome;
   outcome.roadmap_note = "reused";
+  std::optional<core::StageContext::ScopedTimer> timer(context.time("roadmap_learning"));
   const auto t0 = Clock::now();
   if (!m.roadmap.reaches(m.start_node, m.goal_node, forbidden)) {
     // Learning resumes until a route avoiding the forbidden edges exists
     // (or a stop criterion), within a fresh time budget.
     const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(m.model.scene().planning.time_budget));
-    VisibilityPrm prm(m.model, m.roadmap, m.learn);
-    core::Rng rng =
-        core::Rng::stream(m.model.scene().seed, "replan", static_cast<int>(m.roadmap.nodes().size()));
+    VisibilityPrm prm(m.data, m.roadmap, m.learn);
+    core::Rng rng = core::Rng::stream(seed, "replan", static_cast<int>(m.roadmap.nodes().size()));
     outcome.learning = prm.learn(rng, deadline, std::pair{m.start_node, m.goal_node}, forbidden);
   }
-  outcome.timings.learning = seconds_since(t0);
-  m.search(outcome, forbidden);
+  timer.reset();
+  m.search(outcome, forbidden, seed, context);
   if (!outcome.found)
     outcome.reason += "; learning stopped at " + std::string(stop_name(outcome.learning.stop));
   return outcome;
 }
 
 const Roadmap& Planner::roadmap() const { return impl_->roadmap; }
-ReducedModel& Planner::model() { return impl_->model; }
+const ReducedModel& Planner::model() const { return impl_->model; }
+ModelData& Planner::data() { return impl_->data; }
 const LearnSettings& Planner::learn_settings() const { return impl_->learn; }
 
 }  // namespace eugene::planning

@@ -10,6 +10,7 @@
 // report stage timings, so with a large enough budget a seed always gives the
 // same roadmap and path.
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/stage.h"
 #include "planning/local_path.h"
 #include "planning/reach.h"
 #include "planning/reduced_model.h"
@@ -56,13 +58,6 @@ struct PlannedPath {
   double cost = 0.0;                     // [m] Σ piece costs
 };
 
-struct StageTimings {     // [s] wall clock, for reports only
-  double load = 0.0;      // reading a roadmap file
-  double learning = 0.0;  // linking start and goal, and any learning
-  double query = 0.0;     // A*
-  double shortcut = 0.0;
-};
-
 struct PlanOutcome {
   bool found = false;
   std::string reason;        // why there is no path, when !found
@@ -70,15 +65,19 @@ struct PlanOutcome {
   PlannedPath path;          // after shortcutting: the result
   RoadmapStats roadmap;
   LearnReport learning;
-  StageTimings timings;
   // "learnt", "loaded", or why a file was not used ("rebuilt: scene changed").
   std::string roadmap_note;
 };
 
+// Stage timings go to the context's rows "roadmap_load", "roadmap_learning"
+// (linking start and goal, and any learning) and "path" (A* and shortcut).
 class Planner {
  public:
-  // `reach` holds one model per actor. kBadInput when settings or the scene's
-  // planning section are unusable.
+  // On the run's one model of the scene. kBadInput when settings or the
+  // scene's planning section are unusable.
+  static core::Result<Planner> make(std::shared_ptr<const ReducedModel> model,
+                                    const PlannerSettings& settings = {});
+  // A planner on its own model of the scene (tests, benchmarks).
   static core::Result<Planner> make(const scenes::Scene& scene, std::vector<ReachModel> reach,
                                     const PlannerSettings& settings = {});
   Planner(Planner&&) noexcept;
@@ -87,15 +86,20 @@ class Planner {
 
   // Learn (or load and, when needed, extend) the roadmap, query, shortcut.
   // Saves the roadmap when a file is set (kCannotWrite when that fails).
-  core::Result<PlanOutcome> plan();
+  // Every random draw comes from streams of `seed` (DESIGN §3).
+  core::Result<PlanOutcome> plan(std::uint64_t seed, core::StageContext& context);
+  core::Result<PlanOutcome> plan(std::uint64_t seed);  // timings discarded
   // Failure recovery: search the current roadmap again from the last plan's
   // start to its goal without the forbidden directed node pairs (roadmap
   // edges, or the ends of a shortcut piece, which the shortcut then avoids);
   // when no route is left, learning resumes until one exists or it stops.
-  core::Result<PlanOutcome> replan(const Forbidden& forbidden);
+  core::Result<PlanOutcome> replan(const Forbidden& forbidden, std::uint64_t seed,
+                                   core::StageContext& context);
+  core::Result<PlanOutcome> replan(const Forbidden& forbidden, std::uint64_t seed);
 
   const Roadmap& roadmap() const;
-  ReducedModel& model();
+  const ReducedModel& model() const;
+  ModelData& data();  // the planner's working data on the model
   const LearnSettings& learn_settings() const;
 
  private:

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "scenes/collision_world.h"
 #include "scenes/floor_footprint.h"
 
 namespace eugene::planning {
@@ -91,24 +90,28 @@ struct ReducedModel::Impl {
   std::vector<scenes::FloorFootprint> footprints;
   std::vector<int> footprint_of_actor;
   scenes::CollisionWorld unsliced;
-
-  std::optional<std::string_view> actor_hit(int actor, const Pose2& base, int variant);
-  // [0] nominal geometry, [1] inflated by the collision margin.
-  std::array<std::vector<scenes::Probe>, 2> actor_probes, part_probes;
   std::vector<int> carriers;
   std::vector<char> is_carrier;
   Vec3 bounds_min, bounds_max;
   double object_radius = 0.0;
 };
 
-std::optional<std::string_view> ReducedModel::Impl::actor_hit(int actor, const Pose2& base, int variant) {
-  const scenes::Actor& a = scene.actors[actor];
-  const double radius = a.radius + (variant == 1 ? settings.collision_margin : 0.0);
-  if (auto body = footprints[footprint_of_actor[actor]].disc_hits(core::Vec2(base.x, base.y), radius)) {
-    return scene.environment[*body].name;
+// [0] nominal geometry, [1] inflated by the collision margin.
+struct ModelData::Probes {
+  std::array<std::vector<scenes::Probe>, 2> actors, parts;
+  std::optional<std::string_view> actor_hit(const ReducedModel::Impl& m, int actor, const Pose2& base,
+                                            int variant);
+};
+
+std::optional<std::string_view> ModelData::Probes::actor_hit(const ReducedModel::Impl& m, int actor,
+                                                             const Pose2& base, int variant) {
+  const scenes::Actor& a = m.scene.actors[actor];
+  const double radius = a.radius + (variant == 1 ? m.settings.collision_margin : 0.0);
+  if (auto body = m.footprints[m.footprint_of_actor[actor]].disc_hits(core::Vec2(base.x, base.y), radius)) {
+    return m.scene.environment[*body].name;
   }
-  if (unsliced.size() == 0) return std::nullopt;
-  return unsliced.collides(actor_probes[variant][actor], cylinder_pose(base, a.height));
+  if (m.unsliced.size() == 0) return std::nullopt;
+  return m.unsliced.collides(actors[variant][actor], cylinder_pose(base, a.height));
 }
 
 ReducedModel::ReducedModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -116,8 +119,9 @@ ReducedModel::ReducedModel(ReducedModel&&) noexcept = default;
 ReducedModel& ReducedModel::operator=(ReducedModel&&) noexcept = default;
 ReducedModel::~ReducedModel() = default;
 
-core::Result<ReducedModel> ReducedModel::make(const scenes::Scene& scene, std::vector<ReachModel> reach,
-                                              const ModelSettings& settings) {
+core::Result<std::shared_ptr<const ReducedModel>> ReducedModel::make(const scenes::Scene& scene,
+                                                                     std::vector<ReachModel> reach,
+                                                                     const ModelSettings& settings) {
   if (auto reason = settings.validate(); !reason.empty()) {
     return core::fail(core::ErrorCode::kBadInput, "model settings: " + reason);
   }
@@ -162,23 +166,7 @@ core::Result<ReducedModel> ReducedModel::make(const scenes::Scene& scene, std::v
                                           {},
                                           {},
                                           {},
-                                          {},
-                                          {},
                                           0.0});
-
-  for (int variant = 0; variant < 2; ++variant) {
-    const double margin = variant == 0 ? 0.0 : settings.collision_margin;
-    for (const scenes::Actor& actor : scene.actors) {
-      auto probe = scenes::Probe::make(scenes::Cylinder{actor.radius + margin, actor.height});
-      if (!probe) return std::unexpected(probe.error());
-      impl->actor_probes[variant].push_back(std::move(*probe));
-    }
-    for (const scenes::Body& part : scene.object.parts) {
-      auto probe = scenes::Probe::make(inflated(part.shape, margin));
-      if (!probe) return std::unexpected(probe.error());
-      impl->part_probes[variant].push_back(std::move(*probe));
-    }
-  }
 
   impl->is_carrier.assign(scene.actors.size(), 0);
   for (const scenes::Grasp& grasp : scene.object.grasps) {
@@ -209,7 +197,35 @@ core::Result<ReducedModel> ReducedModel::make(const scenes::Scene& scene, std::v
       impl->object_radius = std::max(impl->object_radius, (part.pose * c).norm());
     }
   }
-  return ReducedModel(std::move(impl));
+  std::shared_ptr<const ReducedModel> model(new ReducedModel(std::move(impl)));
+  // The shapes are checked here, where the model is made, not at its first query.
+  if (auto data = ModelData::make(*model); !data) return std::unexpected(data.error());
+  return model;
+}
+
+ModelData::ModelData(const ReducedModel& model, std::unique_ptr<Probes> probes)
+    : model_(&model), probes_(std::move(probes)) {}
+ModelData::ModelData(ModelData&&) noexcept = default;
+ModelData& ModelData::operator=(ModelData&&) noexcept = default;
+ModelData::~ModelData() = default;
+
+core::Result<ModelData> ModelData::make(const ReducedModel& model) {
+  const scenes::Scene& scene = model.scene();
+  auto probes = std::make_unique<Probes>();
+  for (int variant = 0; variant < 2; ++variant) {
+    const double margin = variant == 0 ? 0.0 : model.settings().collision_margin;
+    for (const scenes::Actor& actor : scene.actors) {
+      auto probe = scenes::Probe::make(scenes::Cylinder{actor.radius + margin, actor.height});
+      if (!probe) return std::unexpected(probe.error());
+      probes->actors[variant].push_back(std::move(*probe));
+    }
+    for (const scenes::Body& part : scene.object.parts) {
+      auto probe = scenes::Probe::make(inflated(part.shape, margin));
+      if (!probe) return std::unexpected(probe.error());
+      probes->parts[variant].push_back(std::move(*probe));
+    }
+  }
+  return ModelData(model, std::move(probes));
 }
 
 const scenes::Scene& ReducedModel::scene() const { return impl_->scene; }
@@ -221,6 +237,7 @@ double ReducedModel::object_radius() const { return impl_->object_radius; }
 const std::vector<int>& ReducedModel::carriers() const { return impl_->carriers; }
 const Vec3& ReducedModel::bounds_min() const { return impl_->bounds_min; }
 const Vec3& ReducedModel::bounds_max() const { return impl_->bounds_max; }
+const scenes::CollisionWorld& ReducedModel::world() const { return impl_->world; }
 
 namespace {
 Configuration from_scene(const scenes::Scene& scene, bool goal) {
@@ -250,13 +267,14 @@ Vec3 ReducedModel::grasp_position(const Configuration& q, const scenes::Grasp& g
   return object_pose(q) * grasp.frame.translation();
 }
 
-std::optional<Contact> ReducedModel::collision(const Configuration& q, bool with_margin) {
-  Impl& m = *impl_;
+std::optional<Contact> ModelData::collision(const Configuration& q, bool with_margin) {
+  const ReducedModel::Impl& m = *model_->impl_;
+  Probes& probes = *probes_;
   const int variant = with_margin ? 1 : 0;
   const double margin = with_margin ? m.settings.collision_margin : 0.0;
   const auto& actors = m.scene.actors;
   for (std::size_t a = 0; a < actors.size(); ++a) {
-    if (auto hit = m.actor_hit(static_cast<int>(a), q.actors[a], variant)) {
+    if (auto hit = probes.actor_hit(m, static_cast<int>(a), q.actors[a], variant)) {
       return Contact{actors[a].name, std::string(*hit)};
     }
   }
@@ -267,19 +285,19 @@ std::optional<Contact> ReducedModel::collision(const Configuration& q, bool with
         return Contact{actors[a].name, actors[b].name};
     }
   }
-  const Transform object = object_pose(q);
+  const Transform object = model_->object_pose(q);
   const auto& parts = m.scene.object.parts;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const Transform placed = object * parts[p].pose;
     const auto part_name = [&] {
       return m.scene.object.name + (parts[p].name.empty() ? "" : "/" + parts[p].name);
     };
-    if (auto hit = m.world.collides(m.part_probes[variant][p], placed)) {
+    if (auto hit = m.world.collides(probes.parts[variant][p], placed)) {
       return Contact{part_name(), std::string(*hit)};
     }
     for (std::size_t a = 0; a < actors.size(); ++a) {
       if (m.is_carrier[a]) continue;  // carriers hold the object: contact with them is the grasp
-      if (scenes::collide(m.part_probes[variant][p], placed, m.actor_probes[variant][a],
+      if (scenes::collide(probes.parts[variant][p], placed, probes.actors[variant][a],
                           cylinder_pose(q.actors[a], actors[a].height))) {
         return Contact{part_name(), actors[a].name};
       }
@@ -288,8 +306,8 @@ std::optional<Contact> ReducedModel::collision(const Configuration& q, bool with
   return std::nullopt;
 }
 
-bool ReducedModel::actor_collides(int actor, const Pose2& base) {
-  return impl_->actor_hit(actor, base, 1).has_value();
+bool ModelData::actor_collides(int actor, const Pose2& base) {
+  return probes_->actor_hit(*model_->impl_, actor, base, 1).has_value();
 }
 
 std::optional<LinkBreak> ReducedModel::link_break(const Configuration& q) const {

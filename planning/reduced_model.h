@@ -5,7 +5,8 @@
 // 6 DOF), and the non-rigid link from each carrier to its grasp frames
 // (planning/reach.h).
 //
-// Not thread-safe: the model owns the collision probes its queries move.
+// The model is constant and shared; collision queries go through a ModelData
+// (the probes they move), one per thread.
 
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "core/geometry.h"
 #include "planning/pose2.h"
 #include "planning/reach.h"
+#include "scenes/collision_world.h"
 #include "scenes/scene.h"
 
 namespace eugene::planning {
@@ -49,12 +51,18 @@ struct ModelSettings {
   std::string validate() const;
 };
 
+// The constant part (after Pinocchio's Model/Data): the scene's geometry,
+// the collision worlds and floor footprints, the reach models. Built once
+// per run and shared — the planner, the cast's reach check and tuning read
+// the same one; every query here is const. What a collision query moves is
+// in ModelData, one per thread.
 class ReducedModel {
  public:
   // One reach model per actor (same order as scene.actors). kBadInput when a
   // shape, a grasp's actor index or a reach model is unusable.
-  static core::Result<ReducedModel> make(const scenes::Scene& scene, std::vector<ReachModel> reach,
-                                         const ModelSettings& settings = {});
+  static core::Result<std::shared_ptr<const ReducedModel>> make(const scenes::Scene& scene,
+                                                                std::vector<ReachModel> reach,
+                                                                const ModelSettings& settings = {});
   ReducedModel(ReducedModel&&) noexcept;
   ReducedModel& operator=(ReducedModel&&) noexcept;
   ~ReducedModel();
@@ -73,6 +81,8 @@ class ReducedModel {
   // where samples are drawn.
   const core::Vec3& bounds_min() const;
   const core::Vec3& bounds_max() const;
+  // The environment's collision world, for other checks of the same scene (tuning).
+  const scenes::CollisionWorld& world() const;
 
   Configuration start() const;  // from the scene
   Configuration goal() const;
@@ -80,6 +90,27 @@ class ReducedModel {
   core::Transform object_pose(const Configuration& q) const;  // object frame → world
   // [m, world] palm position of a grasp at q.
   core::Vec3 grasp_position(const Configuration& q, const scenes::Grasp& grasp) const;
+  // The grasp with the smallest margin when any is outside its shell.
+  std::optional<LinkBreak> link_break(const Configuration& q) const;
+
+ private:
+  friend class ModelData;
+  struct Impl;
+  explicit ReducedModel(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// The working data of collision queries on a model: the probes (the
+// cylinders and object parts, placed by each query). One per thread; the
+// model must outlive it.
+class ModelData {
+ public:
+  static core::Result<ModelData> make(const ReducedModel& model);
+  ModelData(ModelData&&) noexcept;
+  ModelData& operator=(ModelData&&) noexcept;
+  ~ModelData();
+
+  const ReducedModel& model() const { return *model_; }
 
   // The first overlap found, in this order: actor–environment, actor–actor,
   // object–environment, object–non-carrier actor. nullopt when free. `margin`
@@ -87,14 +118,13 @@ class ReducedModel {
   std::optional<Contact> collision(const Configuration& q, bool with_margin = true);
   // Whether actor `actor` alone at `base` overlaps the environment (margin included).
   bool actor_collides(int actor, const Pose2& base);
-  // The grasp with the smallest margin when any is outside its shell.
-  std::optional<LinkBreak> link_break(const Configuration& q) const;
-  bool valid(const Configuration& q) { return !link_break(q) && !collision(q); }
+  bool valid(const Configuration& q) { return !model_->link_break(q) && !collision(q); }
 
  private:
-  struct Impl;
-  explicit ReducedModel(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  struct Probes;
+  ModelData(const ReducedModel& model, std::unique_ptr<Probes> probes);
+  const ReducedModel* model_;
+  std::unique_ptr<Probes> probes_;
 };
 
 // Yaw [rad] of a rotation about world Z (the heading of its X axis).

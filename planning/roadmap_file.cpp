@@ -146,6 +146,10 @@ std::uint64_t roadmap_key(const ReducedModel& model, const LearnSettings& settin
   for (double v : {p.kappa_max, p.bending_weight, p.resolution, p.object_weight, p.max_edge_length}) w.f64(v);
   w.u32(static_cast<std::uint32_t>(p.object_carriers.size()));
   for (int c : p.object_carriers) w.u32(static_cast<std::uint32_t>(c));
+  // Only a kind that does not walk changes the key: walkers' files stay valid.
+  for (std::size_t a = 0; a < p.steering.size(); ++a)
+    if (p.steering[a] != Steering::kForwardBezier)
+      w.u32(static_cast<std::uint32_t>(a)), w.u8(static_cast<std::uint8_t>(p.steering[a]));
   return fnv1a(w.bytes());
 }
 

@@ -50,17 +50,16 @@ namespace {
 // A base pose inside a narrow gap of the environment (bridge test, Hsu et
 // al. 2003): the actor's cylinder is free at the midpoint of a short segment
 // whose two ends collide; the heading runs along the gap, across the segment.
-std::optional<Pose2> bridge_pose(ReducedModel& model, int actor, const Vec3& lo, const Vec3& hi,
-                                 core::Rng& rng) {
-  const double radius = model.scene().actors[actor].radius;
+std::optional<Pose2> bridge_pose(ModelData& data, int actor, const Vec3& lo, const Vec3& hi, core::Rng& rng) {
+  const double radius = data.model().scene().actors[actor].radius;
   for (int i = 0; i < kBridgeTries; ++i) {
     const double x = rng.uniform(lo.x(), hi.x()), y = rng.uniform(lo.y(), hi.y());
     const double across = rng.uniform(-core::kPi, core::kPi);
     const double half = radius + rng.uniform(0.0, kBridgeReach);
     const double dx = half * std::cos(across), dy = half * std::sin(across);
-    if (!model.actor_collides(actor, Pose2{x - dx, y - dy, 0.0})) continue;
-    if (!model.actor_collides(actor, Pose2{x + dx, y + dy, 0.0})) continue;
-    if (model.actor_collides(actor, Pose2{x, y, 0.0})) continue;
+    if (!data.actor_collides(actor, Pose2{x - dx, y - dy, 0.0})) continue;
+    if (!data.actor_collides(actor, Pose2{x + dx, y + dy, 0.0})) continue;
+    if (data.actor_collides(actor, Pose2{x, y, 0.0})) continue;
     const double along = across + (rng.uniform() < 0.5 ? 0.5 : -0.5) * core::kPi;
     return Pose2{x, y, core::wrap_angle(along + rng.uniform(-kBridgeHeadingSpread, kBridgeHeadingSpread))};
   }
@@ -108,8 +107,8 @@ Configuration sample_between(const ReducedModel& model, const Configuration& a, 
   return q;
 }
 
-std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSettings& settings,
-                                           core::Rng& rng) {
+std::optional<Configuration> sample_linked(ModelData& data, const SamplerSettings& settings, core::Rng& rng) {
+  const ReducedModel& model = data.model();
   const scenes::Scene& scene = model.scene();
   const Configuration start = model.start();
   const double start_yaw = yaw_of(start.object_rotation);
@@ -134,7 +133,7 @@ std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSet
     double shared = 0.0;  // [rad] the carriers' common heading offset, when several
     if (!model.carriers().empty() && rng.uniform() < settings.bridge_fraction) {
       anchored = model.carriers()[rng.below(model.carriers().size())];
-      const auto base = bridge_pose(model, anchored, lo, hi, rng);
+      const auto base = bridge_pose(data, anchored, lo, hi, rng);
       if (!base) continue;
       q.actors[anchored] = *base;
       // The object follows the anchored carrier: its yaw from the start's

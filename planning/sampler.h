@@ -43,7 +43,6 @@ Configuration sample_between(const ReducedModel& model, const Configuration& a, 
 // A configuration satisfying the link constraint, not yet checked for
 // collision; nullopt when `attempts` constructions all failed (e.g. the
 // carriers' height bands do not overlap).
-std::optional<Configuration> sample_linked(ReducedModel& model, const SamplerSettings& settings,
-                                           core::Rng& rng);
+std::optional<Configuration> sample_linked(ModelData& data, const SamplerSettings& settings, core::Rng& rng);
 
 }  // namespace eugene::planning

@@ -26,8 +26,8 @@ struct Knot {
 };
 
 double curvature_at(const Piece& piece, int actor, double s) {
-  const BezierCurve& curve = piece.path->curves()[actor];
-  return curve.length() > 0.0 ? curve.at_length(s * curve.length()).curvature : 0.0;
+  const ActorCurve& curve = piece.path->curves()[actor];
+  return curve.length() > 0.0 ? curve.curvature_at_length(s * curve.length()) : 0.0;
 }
 
 class Profile {

@@ -17,8 +17,8 @@ std::string LearnSettings::validate() const {
   return path.validate();
 }
 
-VisibilityPrm::VisibilityPrm(ReducedModel& model, Roadmap& roadmap, const LearnSettings& settings)
-    : model_(model), roadmap_(roadmap), settings_(settings) {}
+VisibilityPrm::VisibilityPrm(ModelData& data, Roadmap& roadmap, const LearnSettings& settings)
+    : data_(data), model_(data.model()), roadmap_(roadmap), settings_(settings) {}
 
 VisibilityPrm::Links VisibilityPrm::find_links(const Configuration& q, int per_component) {
   const auto& nodes = roadmap_.nodes();
@@ -42,7 +42,7 @@ VisibilityPrm::Links VisibilityPrm::find_links(const Configuration& q, int per_c
     if (in < per_component) {
       if (auto path = LocalPath::steer(nodes[g].q, q, settings_.path, radius);
           path && path->extent() <= 3 * settings_.path.max_edge_length &&
-          path_valid(model_, *path, settings_.path.resolution)) {
+          path_valid(data_, *path, settings_.path.resolution)) {
         links.in.push_back({g, path->cost()});
         ++in;
       }
@@ -50,7 +50,7 @@ VisibilityPrm::Links VisibilityPrm::find_links(const Configuration& q, int per_c
     if (out < per_component) {
       if (auto path = LocalPath::steer(q, nodes[g].q, settings_.path, radius);
           path && path->extent() <= 3 * settings_.path.max_edge_length &&
-          path_valid(model_, *path, settings_.path.resolution)) {
+          path_valid(data_, *path, settings_.path.resolution)) {
         links.out.push_back({g, path->cost()});
         ++out;
       }
@@ -136,14 +136,14 @@ LearnReport VisibilityPrm::learn(core::Rng& rng, std::optional<Clock::time_point
       break;
     }
     auto q = draw_between();
-    if (!q) q = sample_linked(model_, settings_.sampler, rng);
+    if (!q) q = sample_linked(data_, settings_.sampler, rng);
     if (!q) {
       ++report.construction_failures;
       ++useless;
       continue;
     }
     ++report.samples;
-    if (model_.collision(*q)) {
+    if (data_.collision(*q)) {
       ++report.in_collision;
       continue;
     }

@@ -53,7 +53,7 @@ struct LearnReport {
 class VisibilityPrm {
  public:
   // The roadmap may already hold nodes (a loaded roadmap); learning resumes.
-  VisibilityPrm(ReducedModel& model, Roadmap& roadmap, const LearnSettings& settings);
+  VisibilityPrm(ModelData& data, Roadmap& roadmap, const LearnSettings& settings);
 
   // Adds a start or goal (always kept, linked like any sample); its index.
   int add_query(const Configuration& q);
@@ -79,7 +79,8 @@ class VisibilityPrm {
   // The kind q earns from its links, or nullopt when it is useless.
   std::optional<NodeKind> classify(const Links& links) const;
 
-  ReducedModel& model_;
+  ModelData& data_;
+  const ReducedModel& model_;
   Roadmap& roadmap_;
   LearnSettings settings_;
 };

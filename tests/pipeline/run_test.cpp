@@ -8,9 +8,9 @@
 #include <optional>
 
 #include "kinematics/arm_skeleton.h"
+#include "kinematics/grasp.h"
 #include "locomotion/quality.h"
 #include "mocap/bvh.h"
-#include "pipeline/manipulation.h"
 #include "scenes/scene_loader.h"
 #include "tests/support/test_paths.h"
 
@@ -27,7 +27,17 @@ Loaded load_builtin(const std::string& name) {
   EXPECT_TRUE(scene) << scene.error().what();
   auto cast = load_cast(*scene);
   EXPECT_TRUE(cast) << cast.error().what();
-  return {*scene, *cast};
+  return {std::move(*scene), std::move(*cast)};
+}
+
+// The whole run on the scene as it is now (a test may have changed it).
+core::Result<RunResult> run_loaded(const Loaded& loaded) {
+  auto model = reduced_model(loaded.scene, loaded.cast);
+  if (!model) return std::unexpected(model.error());
+  planning::PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
+  settings.learn_until_connected = true;
+  core::StageContext context;
+  return run(loaded.scene, loaded.cast, *model, settings, context);
 }
 
 // The largest frame-to-frame local rotation change over all joints of the
@@ -58,25 +68,23 @@ TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
   // Learning stops when start and goal connect, which is deterministic; the
   // scene's wall-clock budget would make a loaded test machine fail instead.
   loaded.scene.planning.time_budget = 600;
-  planning::PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
-  settings.learn_until_connected = true;
-  auto result = run(loaded.scene, loaded.cast, settings);
+  auto result = run_loaded(loaded);
   ASSERT_TRUE(result) << result.error().what();
   ASSERT_TRUE(result->ok) << result->failed_stage << ": " << result->reason;
   const Animation& animation = result->animation;
   ASSERT_EQ(animation.frame_count(), static_cast<int>(result->timed.frames.size()));
 
-  auto checker = ResidualChecker::make(loaded.scene, loaded.cast);
+  auto checker = ResidualChecker::make(loaded.cast, *reduced_model(loaded.scene, loaded.cast));
   ASSERT_TRUE(checker);
   EXPECT_EQ(count_colliding_frames(animation, *checker), 0);
 
   const double source_step = largest_source_step(loaded.scene.actors[0].motion_library);
   for (std::size_t a = 0; a < animation.actors.size(); ++a) {
     const ActorAnimation& actor = animation.actors[a];
-    const CastMember& member = loaded.cast.actors[a];
+    const Actor& member = loaded.cast.actor(static_cast<int>(a));
     for (const HandTrack& hand : actor.hands) {
       if (!hand.holds) continue;
-      const kinematics::SkeletonArm& arm = member.arm(hand.grasp.hand);
+      const kinematics::SkeletonArm& arm = *member.arm(hand.grasp.hand);
       for (int f = 0; f < animation.frame_count(); ++f) {
         const core::Transform palm = kinematics::hand_frame(arm, actor.clip.skeleton, actor.clip.frames[f]);
         const core::Transform want = palm_world(animation.object[f], hand.grasp);
@@ -84,13 +92,13 @@ TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
             << "actor " << a << " frame " << f << " recorded " << hand.error[f] << " beyond limits "
             << static_cast<int>(hand.beyond_limits[f]) << " hand "
             << (hand.grasp.hand == scenes::Hand::kLeft ? "left" : "right");
-        const core::Mat3 got = palm.linear() * grasp_to_hand(arm);
+        const core::Mat3 got = palm.linear() * kinematics::grasp_to_hand(arm);
         ASSERT_LE(core::rotation_angle_between(core::Quat(got), core::Quat(want.linear())), 1e-6)
             << "actor " << a << " frame " << f;
       }
     }
     const locomotion::Continuity jumps = locomotion::continuity(actor.clip);
-    const locomotion::Continuity walking = locomotion::continuity(actor.locomotion.clip);
+    const locomotion::Continuity walking = locomotion::continuity(actor.locomotion->clip);
     std::printf(
         "%s %s: %d frames, largest joint step %.3f rad (%s, frame %d); walk alone %.3f; source %.3f\n",
         c.scene, loaded.scene.actors[a].name.c_str(), animation.frame_count(), jumps.max_joint_step_rad,
@@ -124,9 +132,10 @@ INSTANTIATE_TEST_SUITE_P(Thesis, BuiltinScene,
 // target — never a pose left over from a failed search.
 TEST(Manipulation, TargetsTooCloseToTheShoulderAllLandOnTheNearestReachablePoint) {
   const Loaded loaded = load_builtin("mariachi");
-  const CastMember& member = loaded.cast.actors[0];
-  const mocap::Skeleton& skeleton = member.library->skeleton();
-  const kinematics::SkeletonArm& arm = member.arm(scenes::Hand::kRight);
+  const kinematics::SkeletonArm& arm = *loaded.cast.actor(0).arm(scenes::Hand::kRight);
+  const auto library = locomotion::MotionLibrary::load(loaded.scene.actors[0].motion_library);
+  ASSERT_TRUE(library) << library.error().what();
+  const mocap::Skeleton& skeleton = library->skeleton();
   const mocap::Pose rest = mocap::rest_pose(skeleton);
   const core::Transform chain = kinematics::chain_frame(arm, skeleton, rest);
   const core::Vec3 direction = core::Vec3(1.0, -0.3, -0.6).normalized();  // [chain frame] ahead, out, down
@@ -136,7 +145,7 @@ TEST(Manipulation, TargetsTooCloseToTheShoulderAllLandOnTheNearestReachablePoint
     core::Transform palm = chain;
     palm.translation() = chain * (arm.chain.shoulder + d * direction);
     mocap::Pose pose = rest;
-    const GraspResult result = solve_grasp(arm, skeleton, palm, 0.0, pose);
+    const kinematics::GraspResult result = kinematics::solve_grasp(arm, skeleton, palm, 0.0, pose);
     if (result.status != kinematics::ArmIkStatus::kTooClose) continue;
     ++too_close;
     const core::Vec3 reached = kinematics::hand_frame(arm, skeleton, pose).translation();
@@ -162,9 +171,7 @@ TEST(Run, AnImpossibleTaskSaysWhichStageFailed) {
   }
   loaded.scene.object.goal.translation() = core::Vec3(goal.x, goal.y - 0.35, 1.0);
   loaded.scene.planning.time_budget = 1.0;
-  planning::PlannerSettings settings = planner_settings(loaded.scene, loaded.cast);
-  settings.learn_until_connected = true;
-  auto result = run(loaded.scene, loaded.cast, settings);
+  auto result = run_loaded(loaded);
   ASSERT_TRUE(result) << result.error().what();
   EXPECT_FALSE(result->ok);
   EXPECT_EQ(result->failed_stage, "plan");

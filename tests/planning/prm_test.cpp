@@ -119,10 +119,11 @@ PlannerSettings single_query() {
 }
 
 core::Result<PlanOutcome> plan(const scenes::Scene& scene, PlannerSettings settings = single_query(),
-                               Planner* keep = nullptr) {
+                               Planner* keep = nullptr, core::StageContext* context = nullptr) {
   auto planner = Planner::make(scene, default_reach(scene), settings);
   if (!planner) return std::unexpected(planner.error());
-  auto outcome = planner->plan();
+  core::StageContext discarded;
+  auto outcome = planner->plan(scene.seed, context ? *context : discarded);
   if (keep) *keep = std::move(*planner);
   return outcome;
 }
@@ -136,7 +137,7 @@ void expect_valid_path(const scenes::Scene& scene, const PlanOutcome& outcome, c
   EXPECT_TRUE(same_configuration(outcome.path.pieces.front().at(0.0), start));
   EXPECT_TRUE(same_configuration(outcome.path.pieces.back().at(1.0), goal));
   for (const LocalPath& piece : outcome.path.pieces) {
-    for (const BezierCurve& curve : piece.curves()) EXPECT_LE(curve.max_abs_curvature(), 2.0 + 1e-6);
+    for (const ActorCurve& curve : piece.curves()) EXPECT_LE(curve.bezier()->max_abs_curvature(), 2.0 + 1e-6);
   }
   DenseChecker checker(scene);
   EXPECT_EQ(checker.check_path(outcome.path, scene.planning.resolution), "");
@@ -144,23 +145,24 @@ void expect_valid_path(const scenes::Scene& scene, const PlanOutcome& outcome, c
   EXPECT_LE(outcome.path.cost, outcome.roadmap_path.cost + 1e-9);
 }
 
-void print(const char* label, const PlanOutcome& o) {
+void print(const char* label, const PlanOutcome& o, const core::StageContext& c) {
   std::printf(
       "%s: found %d, roadmap %d nodes (%d guards, %d connectors, %d cycle, %d query) %d edges, "
-      "%d samples (%d in collision); learning %.2f s, query %.4f s, shortcut %.3f s; path %zu -> %zu "
+      "%d samples (%d in collision); learning %.2f s, query and shortcut %.4f s; path %zu -> %zu "
       "pieces, cost %.2f -> %.2f m\n",
       label, o.found, o.roadmap.nodes, o.roadmap.guards, o.roadmap.connectors, o.roadmap.cycles,
-      o.roadmap.queries, o.roadmap.edges, o.learning.samples, o.learning.in_collision, o.timings.learning,
-      o.timings.query, o.timings.shortcut, o.roadmap_path.pieces.size(), o.path.pieces.size(),
+      o.roadmap.queries, o.roadmap.edges, o.learning.samples, o.learning.in_collision,
+      c.seconds("roadmap_learning"), c.seconds("path"), o.roadmap_path.pieces.size(), o.path.pieces.size(),
       o.roadmap_path.cost, o.path.cost);
 }
 
 TEST(Prm, NarrowDoorsTrayPathIsFreeLinkedForwardAndExact) {
   const auto scene = testing::load_test_scene(testing::narrow_doors_yaml(3), "prm_doors");
   Planner planner = std::move(*Planner::make(scene, default_reach(scene), single_query()));
-  auto outcome = planner.plan();
+  core::StageContext context;
+  auto outcome = planner.plan(scene.seed, context);
   ASSERT_TRUE(outcome) << outcome.error().what();
-  print("narrow doors seed 3", *outcome);
+  print("narrow doors seed 3", *outcome, context);
   expect_valid_path(scene, *outcome, planner.model().start(), planner.model().goal());
   // Directed: some roadmap edge exists in one direction only.
   const Roadmap& roadmap = planner.roadmap();
@@ -178,14 +180,15 @@ TEST(Prm, NarrowDoorsSuccessRateOverSeeds) {
   double learning = 0;
   for (int seed = 100; seed < 100 + kSeeds; ++seed) {
     const auto scene = testing::load_test_scene(testing::narrow_doors_yaml(seed), "prm_doors_rate");
-    auto outcome = plan(scene);
+    core::StageContext context;
+    auto outcome = plan(scene, single_query(), nullptr, &context);
     ASSERT_TRUE(outcome) << outcome.error().what();
     if (outcome->found) {
       ++found;
       DenseChecker checker(scene);
       EXPECT_EQ(checker.check_path(outcome->path, scene.planning.resolution), "") << "seed " << seed;
     }
-    learning += outcome->timings.learning;
+    learning += context.seconds("roadmap_learning");
   }
   std::printf("narrow doors: %d of %d seeds found a path, mean learning %.2f s\n", found, kSeeds,
               learning / kSeeds);
@@ -194,9 +197,10 @@ TEST(Prm, NarrowDoorsSuccessRateOverSeeds) {
 
 TEST(Prm, SealedGoalRoomGivesNoPathWithReason) {
   const auto scene = testing::load_test_scene(testing::narrow_doors_yaml(5, true, 10), "prm_sealed");
-  auto outcome = plan(scene, PlannerSettings{});
+  core::StageContext context;
+  auto outcome = plan(scene, PlannerSettings{}, nullptr, &context);
   ASSERT_TRUE(outcome) << outcome.error().what();
-  print("sealed", *outcome);
+  print("sealed", *outcome, context);
   EXPECT_FALSE(outcome->found);
   EXPECT_NE(outcome->reason.find("no path"), std::string::npos) << outcome->reason;
   EXPECT_EQ(outcome->learning.stop, LearnStop::kUseless);
@@ -205,9 +209,10 @@ TEST(Prm, SealedGoalRoomGivesNoPathWithReason) {
 TEST(Prm, TwoPortersKeepThePlateInBothReaches) {
   const auto scene = testing::load_test_scene(testing::two_porters_yaml(11), "prm_porters");
   Planner planner = std::move(*Planner::make(scene, default_reach(scene), single_query()));
-  auto outcome = planner.plan();
+  core::StageContext context;
+  auto outcome = planner.plan(scene.seed, context);
   ASSERT_TRUE(outcome) << outcome.error().what();
-  print("two porters", *outcome);
+  print("two porters", *outcome, context);
   expect_valid_path(scene, *outcome, planner.model().start(), planner.model().goal());
 }
 
@@ -217,16 +222,17 @@ TEST(Prm, TwoPortersKeepThePlateInBothReaches) {
 // midpoint and turns onto the line between the two within 0.3 rad.
 TEST(Prm, SamplesBetweenTwoConfigurationsMoveTheFirstRigidlyToTheMidpoint) {
   const auto scene = testing::load_test_scene(testing::two_porters_yaml(11), "prm_between");
-  ReducedModel model = std::move(*ReducedModel::make(scene, default_reach(scene)));
+  const auto model = std::move(*ReducedModel::make(scene, default_reach(scene)));
+  ModelData data = std::move(*ModelData::make(*model));
   core::Rng rng(5);
   int checked = 0;
   for (int i = 0; i < 200; ++i) {
-    const auto a = sample_linked(model, SamplerSettings{}, rng);
-    const auto b = sample_linked(model, SamplerSettings{}, rng);
+    const auto a = sample_linked(data, SamplerSettings{}, rng);
+    const auto b = sample_linked(data, SamplerSettings{}, rng);
     if (!a || !b) continue;
-    const Configuration q = sample_between(model, *a, *b, rng);
+    const Configuration q = sample_between(*model, *a, *b, rng);
     ++checked;
-    EXPECT_FALSE(model.link_break(q)) << "sample " << i;
+    EXPECT_FALSE(model->link_break(q)) << "sample " << i;
     const auto centre = [](const Configuration& c) -> core::Vec2 {
       return 0.5 * core::Vec2(c.actors[0].x + c.actors[1].x, c.actors[0].y + c.actors[1].y);
     };
@@ -259,8 +265,8 @@ TEST(Prm, SameSeedGivesTheIdenticalRoadmapAndPath) {
   const auto scene = testing::load_test_scene(testing::narrow_doors_yaml(21), "prm_seed");
   Planner a = std::move(*Planner::make(scene, default_reach(scene), single_query()));
   Planner b = std::move(*Planner::make(scene, default_reach(scene), single_query()));
-  auto pa = a.plan();
-  auto pb = b.plan();
+  auto pa = a.plan(scene.seed);
+  auto pb = b.plan(scene.seed);
   ASSERT_TRUE(pa && pb);
   EXPECT_TRUE(a.roadmap() == b.roadmap());
   ASSERT_EQ(pa->path.waypoints.size(), pb->path.waypoints.size());
@@ -276,7 +282,7 @@ TEST(Prm, SavedRoadmapLoadsIdenticallyAndAStaleOneIsRebuilt) {
   PlannerSettings settings = single_query();
   settings.roadmap_file = dir / "doors.roadmap";
   Planner first = std::move(*Planner::make(scene, default_reach(scene), settings));
-  auto planned = first.plan();
+  auto planned = first.plan(scene.seed);
   ASSERT_TRUE(planned) << planned.error().what();
   EXPECT_EQ(planned->roadmap_note, "rebuilt: no roadmap file");
 
@@ -287,7 +293,7 @@ TEST(Prm, SavedRoadmapLoadsIdenticallyAndAStaleOneIsRebuilt) {
 
   // A second run loads it and finds the same path without learning.
   Planner second = std::move(*Planner::make(scene, default_reach(scene), settings));
-  auto again = second.plan();
+  auto again = second.plan(scene.seed);
   ASSERT_TRUE(again);
   EXPECT_EQ(again->roadmap_note, "loaded");
   EXPECT_EQ(again->learning.samples, 0);
@@ -317,14 +323,15 @@ TEST(Prm, SavedRoadmapLoadsIdenticallyAndAStaleOneIsRebuilt) {
 TEST(Prm, ReplanAvoidsAForbiddenEdge) {
   const auto scene = testing::load_test_scene(testing::narrow_doors_yaml(3), "prm_replan");
   Planner planner = std::move(*Planner::make(scene, default_reach(scene), single_query()));
-  auto first = planner.plan();
+  auto first = planner.plan(scene.seed);
   ASSERT_TRUE(first && first->found);
   const auto& nodes = first->roadmap_path.nodes;
   Forbidden forbidden;
   forbidden.insert({nodes[0], nodes[1]});
-  auto second = planner.replan(forbidden);
+  core::StageContext context;
+  auto second = planner.replan(forbidden, scene.seed, context);
   ASSERT_TRUE(second);
-  print("replan", *second);
+  print("replan", *second, context);
   ASSERT_TRUE(second->found) << second->reason;
   {
     const auto& again = second->roadmap_path.nodes;

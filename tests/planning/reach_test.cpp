@@ -100,14 +100,16 @@ TEST(Reach, IncompleteRolesAreRefused) {
 
 TEST(Reach, SamplesAreLinkedByConstruction) {
   const auto scene = testing::load_test_scene(testing::two_porters_yaml(4), "reach_sampler");
-  auto model = ReducedModel::make(scene, std::vector<ReachModel>(2, ReachModel::human_default()));
-  ASSERT_TRUE(model) << model.error().what();
+  auto made = ReducedModel::make(scene, std::vector<ReachModel>(2, ReachModel::human_default()));
+  ASSERT_TRUE(made) << made.error().what();
+  const auto& model = *made;
+  ModelData data = std::move(*ModelData::make(*model));
   EXPECT_FALSE(model->link_break(model->start()));
   EXPECT_FALSE(model->link_break(model->goal()));
   core::Rng rng = core::Rng::stream(4, "reach-test");
   int drawn = 0;
   for (int i = 0; i < 200; ++i) {
-    auto q = sample_linked(*model, SamplerSettings{}, rng);
+    auto q = sample_linked(data, SamplerSettings{}, rng);
     if (!q) continue;
     ++drawn;
     EXPECT_FALSE(model->link_break(*q));

@@ -94,7 +94,7 @@ void expect_timed_plan_valid(const scenes::Scene& scene) {
   planner_settings.learn_until_connected = true;
   auto planner = Planner::make(scene, default_reach(scene), planner_settings);
   ASSERT_TRUE(planner);
-  auto outcome = planner->plan();
+  auto outcome = planner->plan(scene.seed);
   ASSERT_TRUE(outcome && outcome->found);
   auto timed = time_path(outcome->path, scene, TimingSettings{});
   ASSERT_TRUE(timed) << timed.error().what();
@@ -103,7 +103,7 @@ void expect_timed_plan_valid(const scenes::Scene& scene) {
   for (const auto& actor : timed->actors) EXPECT_EQ(actor.samples.size(), timed->frames.size());
   for (std::size_t n = 0; n < timed->frames.size(); ++n) {
     EXPECT_FALSE(planner->model().link_break(timed->frames[n])) << "frame " << n;
-    EXPECT_FALSE(planner->model().collision(timed->frames[n], false)) << "frame " << n;
+    EXPECT_FALSE(planner->data().collision(timed->frames[n], false)) << "frame " << n;
   }
 }
 

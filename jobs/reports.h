@@ -1,0 +1,29 @@
+#pragma once
+// The JSON files of a run: plan.json (path, roadmap, trajectory),
+// object.json (the object's track) and report.json (status, stage timings
+// in the rows of the thesis' Tables 4.2–4.6, quality figures, tuning).
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/stage.h"
+#include "jobs/scene_job.h"
+#include "pipeline/run.h"
+
+namespace eugene::jobs {
+
+// The plan: path, roadmap, stage timings [s] (the context's rows) and, when
+// timed, the trajectory per frame.
+nlohmann::ordered_json plan_json(const SceneJob& job, const planning::PlanOutcome& outcome,
+                                 const planning::TimedPath* timed, const core::StageContext& context);
+
+// The object's pose per frame [m, world, Z up].
+nlohmann::ordered_json object_json(const pipeline::Animation& animation, const std::string& name);
+
+// The run's status, timings (the context's rows, "export" included) and,
+// when it succeeded, each actor's quality figures.
+nlohmann::ordered_json report_json(const SceneJob& job, const pipeline::RunResult& run,
+                                   const core::StageContext& context);
+
+}  // namespace eugene::jobs
