@@ -45,10 +45,8 @@ core::Result<int> run_animate(const Argv& argv) {
   auto options = job_options(*args);
   if (!options) return std::unexpected(options.error());
   // Before any work: a missing converter must not cost a whole run.
-  if (formats->fbx && !exporters::fbx_export_available()) {
-    return core::fail(core::ErrorCode::kUsage,
-                      "FBX export needs Blender (Debian package blender): install it or choose --format glb");
-  }
+  if (const std::string missing = formats->fbx ? exporters::fbx_export_missing() : ""; !missing.empty())
+    return core::fail(core::ErrorCode::kUsage, missing);
   // Before any work: a folder that is not ours is refused, not discovered
   // after a whole run.
   auto folder = core::OutputFolder::claim(*output);

@@ -99,6 +99,7 @@ const Command kCommands[] = {
         before it (start and goal connected). --seed N replaces the scene's
         seed (every random draw derives from it).
 )"},
+#ifdef EUGENE_WITH_RENDERER
     {{"render"},
      eugene::app::run_render,
      R"(  render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME [--scene SCENE]
@@ -121,6 +122,7 @@ const Command kCommands[] = {
         SSIM < 0.99; exit 65 when a picture is unreadable or sizes differ,
         66 when one is missing.
 )"},
+#endif
 };
 
 void print_usage(std::FILE* out, const std::string& group) {

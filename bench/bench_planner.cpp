@@ -16,6 +16,7 @@
 #include <fstream>
 
 #include <benchmark/benchmark.h>
+#ifdef EUGENE_WITH_OMPL
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -25,6 +26,7 @@
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
+#endif
 
 #include "bench/furniture.h"
 #include "planning/planner.h"
@@ -33,8 +35,10 @@
 
 namespace {
 
+#ifdef EUGENE_WITH_OMPL
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+#endif
 using namespace eugene;
 
 constexpr double kOmplTimeLimit = 20.0;  // [s] per solve
@@ -292,6 +296,7 @@ void BM_EugeneNarrowDoorsSeeds(benchmark::State& state) {
 }
 BENCHMARK(BM_EugeneNarrowDoorsSeeds)->Arg(100)->Unit(benchmark::kSecond)->Iterations(1);
 
+#ifdef EUGENE_WITH_OMPL
 // SE(2) for the waiter, R³ and SO(2) for the tray's position and yaw.
 struct OmplProblem {
   std::shared_ptr<const planning::ReducedModel> model;
@@ -392,5 +397,6 @@ BENCHMARK(BM_Ompl<og::RRTConnect>)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(60);
+#endif
 
 }  // namespace

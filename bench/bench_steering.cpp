@@ -5,7 +5,9 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#ifdef EUGENE_WITH_OMPL
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#endif
 
 #include "core/geometry.h"
 #include "core/rng.h"
@@ -69,6 +71,7 @@ void BM_ReedsSheppShortest(benchmark::State& state) {
 }
 BENCHMARK(BM_ReedsSheppShortest);
 
+#ifdef EUGENE_WITH_OMPL
 void BM_OmplReedsSheppDistance(benchmark::State& state) {
   namespace ob = ompl::base;
   ob::ReedsSheppStateSpace space(1.0);
@@ -92,5 +95,6 @@ void BM_OmplReedsSheppDistance(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_OmplReedsSheppDistance);
+#endif
 
 }  // namespace

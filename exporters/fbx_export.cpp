@@ -140,9 +140,26 @@ std::string exact_decimal(double value) {
 
 }  // namespace
 
+std::string fbx_export_missing() {
+#ifndef EUGENE_WITH_FBX
+  return "this eugene was built without FBX export (EUGENE_WITH_FBX=OFF): choose --format glb";
+#endif
+  if (!find_blender())
+    return "FBX export needs Blender (Debian package blender): install it or choose --format glb";
+  std::error_code ec;
+  if (!fs::is_regular_file(script(), ec))
+    return "FBX export needs its Blender script: " + script().string() + " is missing";
+  return {};
+}
+
 bool fbx_export_available() {
   std::error_code ec;
+#ifdef EUGENE_WITH_FBX
   return find_blender().has_value() && fs::is_regular_file(script(), ec);
+#else
+  (void)ec;
+  return false;  // built without FBX export
+#endif
 }
 
 core::Result<void> write_fbx(const fs::path& glb, const fs::path& out_fbx, double fps) {

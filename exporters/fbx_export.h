@@ -22,6 +22,7 @@
 // fixed Python hash seed and a fixed header time).
 
 #include <filesystem>
+#include <string>
 
 #include "core/error.h"
 
@@ -29,6 +30,8 @@ namespace eugene::exporters {
 
 // True when `blender` is on PATH and the conversion script is in place.
 bool fbx_export_available();
+// Why FBX cannot be written, one line saying what to do, or empty when it can.
+std::string fbx_export_missing();
 
 // Converts `glb` (written by write_gltf at `fps` [frames/s]) to `out_fbx`,
 // through a temporary file beside it and a rename: a failure leaves no file

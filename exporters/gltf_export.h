@@ -29,47 +29,13 @@
 // the root, which the validator reports as a warning
 // (NODE_SKINNED_MESH_NON_ROOT): harmless, every node above them is identity.
 
-#include <cstdint>
 #include <filesystem>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "core/error.h"
 #include "core/geometry.h"
-#include "exporters/body_mesh.h"
-#include "mocap/skeleton.h"
-#include "scenes/scene.h"
-#include "scenes/shapes.h"
+#include "exporters/export_scene.h"
 
 namespace eugene::exporters {
-
-struct ExportActor {
-  std::string name;
-  const mocap::Skeleton* skeleton = nullptr;
-  // Poses of *skeleton [m, world], one per frame at ExportScene::fps (the
-  // clip's fps must equal it: resample first).
-  const mocap::Clip* clip = nullptr;
-  BodyMesh mesh;  // fitted to *skeleton (fit_body_mesh)
-};
-
-struct ExportObject {
-  std::string name;
-  std::vector<scenes::Body> parts;     // poses [m, object frame]
-  std::vector<core::Transform> track;  // object -> world per frame at ExportScene::fps [m, world]
-};
-
-struct ExportScene {
-  std::string name = "eugene";  // names the root node and the animation
-  std::vector<ExportActor> actors;
-  std::optional<ExportObject> object;
-  std::vector<scenes::Body> environment;  // static, poses [m, world]
-  std::vector<scenes::Camera> cameras;    // [m, world], written as glTF camera nodes named after them
-  double fps = 30.0;                      // [frames/s] of every animated track
-  std::string generator;                  // e.g. "eugene 0.1.0"
-  std::string scene_hash;
-  std::uint64_t seed = 0;
-};
 
 enum class GltfFormat { kGlb, kGltf };
 

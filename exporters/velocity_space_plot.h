@@ -13,14 +13,10 @@
 
 #include "core/error.h"
 #include "core/geometry.h"
+#include "exporters/colour.h"
 #include "locomotion/velocity_space.h"
 
 namespace eugene::exporters {
-
-struct Rgb {
-  std::uint8_t r = 0, g = 0, b = 0;
-  bool operator==(const Rgb&) const = default;
-};
 
 // The filled centre of every cycle's marker has exactly this colour.
 inline constexpr Rgb kCycleColour{21, 101, 192};

@@ -26,6 +26,7 @@
 #include "pipeline/animate.h"
 #include "pipeline/body_model.h"
 #include "pipeline/cast.h"
+#include "pipeline/residual_checker.h"
 #include "planning/reduced_model.h"
 
 namespace eugene::pipeline {
@@ -61,36 +62,8 @@ struct TuningReport {
   bool solved() const { return unsolved_pieces.empty() && colliding_frames_after == 0; }
 };
 
-// The environment (the run's reduced model's world) and every actor's body.
-class ResidualChecker {
- public:
-  static core::Result<ResidualChecker> make(const Cast& cast,
-                                            std::shared_ptr<const planning::ReducedModel> model);
-  ResidualChecker(ResidualChecker&&) noexcept;
-  ResidualChecker& operator=(ResidualChecker&&) noexcept;
-  ~ResidualChecker();
-
-  // The first environment body that a part of `chain` (or any chain, when
-  // nullopt) of actor `actor` touches at frame `frame`, or nullopt.
-  std::optional<std::string> collision(const Animation& animation, int actor, int frame,
-                                       std::optional<BodyChain> chain = std::nullopt);
-  // True when the object at `pose` [world] touches nothing and every grasp
-  // lies in its carrier's reach, the actors being where frame `frame` has them.
-  bool object_valid(const planning::TimedPath& timed, int frame, const core::Transform& pose);
-  const BodyModel& body(int actor) const;
-
- private:
-  struct Impl;
-  explicit ResidualChecker(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
-};
-
 // Tunes the animation in place. Deterministic for a given rng state.
 TuningReport tune(Animation& animation, const planning::TimedPath& timed, const Cast& cast,
                   ResidualChecker& checker, core::Rng& rng, const TuningSettings& settings = {});
-
-// Frames [0, n) where any actor's body touches the environment: the
-// independent dense pass of the result (no margin, every part, every frame).
-int count_colliding_frames(const Animation& animation, ResidualChecker& checker);
 
 }  // namespace eugene::pipeline

@@ -16,7 +16,7 @@
 #include "core/error.h"
 #include "core/geometry.h"
 #include "exporters/body_mesh.h"
-#include "exporters/gltf_export.h"
+#include "exporters/export_scene.h"
 #include "scenes/scene.h"
 
 namespace eugene::render {

@@ -22,7 +22,7 @@
 #include <Eigen/Core>
 
 #include "core/error.h"
-#include "exporters/velocity_space_plot.h"
+#include "exporters/colour.h"
 #include "render/image.h"
 #include "render/render_scene.h"
 #include "scenes/scene.h"

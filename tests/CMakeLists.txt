@@ -6,6 +6,17 @@ target_link_libraries(eugene_test_support PUBLIC eugene_core GTest::gtest)
 target_compile_definitions(eugene_test_support PRIVATE EUGENE_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
                                                        EUGENE_BINARY_DIR_DEFAULT="${PROJECT_BINARY_DIR}")
 
+# The parts a build may leave out (README, building options): tests of
+# what is there run, the rest are not built.
+foreach(part RENDERER FBX OMPL)
+  if(EUGENE_WITH_${part})
+    add_compile_definitions(EUGENE_WITH_${part})
+  endif()
+endforeach()
+if(NOT EUGENE_WITH_RENDERER)
+  set(EUGENE_TESTS_LEFT_OUT golden_scenes renderer image_compare video)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(mocap)
 add_subdirectory(kinematics)
@@ -14,7 +25,9 @@ add_subdirectory(scenes)
 add_subdirectory(planning)
 add_subdirectory(pipeline)
 add_subdirectory(exporters)
-add_subdirectory(render)
+if(EUGENE_WITH_RENDERER)
+  add_subdirectory(render)
+endif()
 add_subdirectory(app)
 add_subdirectory(tools)
 

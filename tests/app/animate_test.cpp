@@ -64,6 +64,7 @@ TEST(Animate, MariachiWritesEveryOutputAndTheGlbPassesTheKhronosValidator) {
   const auto glb = testing::gltf_json(dir / "scene.glb");
   ASSERT_EQ(glb["cameras"].size(), 1u);
   EXPECT_EQ(glb["cameras"][0]["name"], "overview");
+#ifdef EUGENE_WITH_RENDERER
   const fs::path frames = testing::temp_dir("animate_mariachi_frames");
   const auto render = eugene(
       "render " + quoted(dir) + " --frames 0 --size 64x48 --camera overview -o " + quoted(frames / "ok"),
@@ -77,6 +78,7 @@ TEST(Animate, MariachiWritesEveryOutputAndTheGlbPassesTheKhronosValidator) {
   EXPECT_NE(unknown.err.find("scene.glb: no camera named 'nope' (it has overview;"), std::string::npos)
       << unknown.err;
   EXPECT_FALSE(fs::exists(frames / "bad"));
+#endif
 
   // The same scene and seed give the same files.
   const fs::path again = testing::temp_dir("animate_mariachi_again") / "out";
@@ -138,12 +140,14 @@ TEST(Animate, FormatsAreCheckedBeforeAnyWork) {
   EXPECT_EQ(unknown.status, 64);
   EXPECT_NE(unknown.err.find("--format: 'obj' is not one of glb, fbx, bvh"), std::string::npos)
       << unknown.err;
+#ifdef EUGENE_WITH_FBX
   // Without Blender on the PATH, FBX is refused at once, naming what to install.
   const auto no_blender = eugene("animate mariachi --format fbx -o " + quoted(dir) + " --quiet", "format_fbx",
                                  "PATH=/nonexistent ");
   EXPECT_EQ(no_blender.status, 64);
   EXPECT_NE(no_blender.err.find("FBX export needs Blender (Debian package blender)"), std::string::npos)
       << no_blender.err;
+#endif
   EXPECT_FALSE(fs::exists(dir));
 }
 

@@ -580,7 +580,7 @@ std::vector<Case> corpus() {
   // Command lines
   const fs::path paths = testing::source_dir() / "assets" / "paths";
   const fs::path motion = testing::source_dir() / "assets" / "motion";
-  const fs::path png = testing::source_dir() / "tests" / "golden" / "walk_frame_0000.png";
+  [[maybe_unused]] const fs::path png = testing::source_dir() / "tests" / "golden" / "walk_frame_0000.png";
   c.push_back(command_case("cli_locomotion_fps_0",
                            "locomotion --library " + quoted(motion) + " --path " +
                                quoted(paths / "stop.path") + " --fps 0 -o /tmp/never.bvh",
@@ -588,6 +588,7 @@ std::vector<Case> corpus() {
   c.push_back(command_case("cli_mocap_space_size_0x0",
                            "mocap space " + quoted(motion) + " --png /tmp/never.png --size 0x0", 64,
                            "--size takes WIDTHxHEIGHT within 200 .. 8192 px"));
+#ifdef EUGENE_WITH_RENDERER
   c.push_back(command_case("cli_render_eye_is_target",
                            "render " + quoted(testing::source_dir()) +
                                " --frames 0 --size 64x48 --eye 0,0,5 --target 0,0,5 -o /tmp/never",
@@ -595,6 +596,7 @@ std::vector<Case> corpus() {
   c.push_back(command_case("cli_compare_missing_picture",
                            "compare " + quoted(png) + " /nonexistent/missing.png", 66,
                            "/nonexistent/missing.png: no such file"));
+#endif
   c.push_back(command_case("cli_unknown_option", "animate --colour red -o /tmp/never", 64,
                            "unknown option --colour"));
   c.push_back(

@@ -143,12 +143,14 @@ TEST(OutputSafety, FileOutputsRefuseDevicesLinksAndTheirOwnInputs) {
                  quoted(clip),
              "l1"),
       64, "is inside the motion library");
+#ifdef EUGENE_WITH_RENDERER
   const fs::path png = testing::source_dir() / "tests" / "golden" / "walk_frame_0000.png";
   expect_refused_at_once(
       eugene("compare " + quoted(png) + " " + quoted(png) + " --diff " + quoted(dir / "link"), "c1"), 73,
       "link: is a symbolic link");
   expect_refused_at_once(eugene("render mariachi --frames 0 --size 64x48 -o " + quoted(dir / "target"), "r1"),
                          73, "-o needs a folder");
+#endif
   EXPECT_EQ(slurp(dir / "scene.yaml"), scene_text);
   EXPECT_EQ(slurp(dir / "target"), "target\n");
   EXPECT_TRUE(fs::is_symlink(dir / "link"));

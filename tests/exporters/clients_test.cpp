@@ -124,6 +124,7 @@ TEST(Clients, BlenderMakesAnArmaturePerActorFromTheGlbAndTheFbx) {
     ASSERT_TRUE(report.is_object());
     expect_an_armature_per_actor(report, w, shifted);
   }
+#ifdef EUGENE_WITH_FBX
   SCOPED_TRACE("FBX");
   const fs::path fbx = dir / "pair.fbx";
   const auto converted = write_fbx(glb, fbx, w.clip.fps);
@@ -131,6 +132,7 @@ TEST(Clients, BlenderMakesAnArmaturePerActorFromTheGlbAndTheFbx) {
   const nlohmann::json report = client_testing::blender_inspect(fbx, w);
   ASSERT_TRUE(report.is_object());
   expect_an_armature_per_actor(report, w, shifted);
+#endif
 }
 
 TEST(Clients, ThreeJsPosesTheGlbLikeEugene) {

@@ -160,6 +160,9 @@ std::vector<double> skinning_errors(const aiScene& scene, const Walker& w, const
 }
 
 TEST(FbxExport, MannequinWalkRoundTripsThroughAssimpAndBlender) {
+#ifndef EUGENE_WITH_FBX
+  GTEST_SKIP() << "built without FBX export (EUGENE_WITH_FBX=OFF)";
+#endif
   ASSERT_TRUE(fbx_export_available()) << "blender is not on PATH: " << client_testing::kSetupHint;
   const fs::path dir = testing::temp_dir("fbx-walker");
   const Walker w = client_testing::write_walker(dir);
@@ -268,6 +271,9 @@ TEST(FbxExport, WithoutBlenderItFailsClearlyAndWritesNothing) {
 // the GLB is missing: an error naming the cause each time, an earlier export
 // left as it was and no temporary file behind.
 TEST(FbxExport, AFailedConversionLeavesNoFileAndKeepsAnOldOne) {
+#ifndef EUGENE_WITH_FBX
+  GTEST_SKIP() << "built without FBX export (EUGENE_WITH_FBX=OFF)";
+#endif
   ASSERT_TRUE(fbx_export_available()) << "blender is not on PATH: " << client_testing::kSetupHint;
   const fs::path dir = testing::temp_dir("fbx-fail");
   ASSERT_TRUE(core::write_file_atomic(dir / "scene.fbx", "an earlier export").has_value());

@@ -261,6 +261,7 @@ TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
     EXPECT_EQ(json["asset"]["extras"]["seed"], 42);
     EXPECT_EQ(json["asset"]["extras"]["scene_hash"], "0123abcd");
 
+#ifdef EUGENE_WITH_RENDERER
     // The cameras come back as they went: eye, view direction, vertical
     // field of view (one looks straight down).
     const auto rendered = render::read_gltf_scene(out);
@@ -275,6 +276,7 @@ TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
           << sent.name;
       EXPECT_NEAR(back.fov, sent.fov, 1e-6) << sent.name;
     }
+#endif
 
     // A skin per actor, of that actor's joints only, so that importers make
     // one armature per actor.

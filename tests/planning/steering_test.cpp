@@ -5,7 +5,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#ifdef EUGENE_WITH_OMPL
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#endif
 
 #include "core/geometry.h"
 #include "core/rng.h"
@@ -248,6 +250,7 @@ TEST(ReedsShepp, StaysPutAndDrivesStraight) {
   EXPECT_NEAR(shortest({0, 0, 0}, {2, 2, kPi / 2}, 2.0).length(), kPi, 1e-12);
 }
 
+#ifdef EUGENE_WITH_OMPL
 // Nearly coincident configurations are where the closed-form formulas are
 // worst conditioned: a sideways offset of 1e-10 radii needs arcs of about
 // 1e-5, and some formulas return words of 1e-9 that miss the goal by the
@@ -272,6 +275,7 @@ TEST(ReedsShepp, NearlyCoincidentConfigurationsReachTheGoal) {
   space.freeState(sa);
   space.freeState(sb);
 }
+#endif
 
 // Forward-only Dubins CSC lengths, built from the circles' common tangents
 // (a different construction from the Reeds–Shepp formulas).
@@ -323,6 +327,7 @@ TEST(ReedsShepp, NeverLongerThanForwardOrBackwardDubinsPaths) {
   }
 }
 
+#ifdef EUGENE_WITH_OMPL
 // OMPL 1.5.2's Reeds–Shepp as the reference. Where it disagrees, the shorter
 // path that reaches the goal is right: ours always reaches it (checked
 // above); OMPL's is integrated here with the same closed-form segments.
@@ -370,7 +375,9 @@ TEST(ReedsShepp, LengthsMatchOmpl) {
             << ompl_asymmetry << "\n";
   EXPECT_EQ(ompl_misses_goal + ompl_longer + agree, 20000);
 }
+#endif
 
+#ifdef EUGENE_WITH_OMPL
 // Goals on a grid of positions and headings hit the boundary cases of the
 // formulas (zero-length segments, centres exactly 2 or 4 radii apart) that
 // random pairs almost never do.
@@ -411,6 +418,7 @@ TEST(ReedsShepp, GridGoalsMatchOmplBothWays) {
             << ompl_asymmetric << " OMPL a->b != b->a, " << ompl_longer << " OMPL longer one way (worst by "
             << worst << ")\n";
 }
+#endif
 
 }  // namespace
 }  // namespace eugene::planning
