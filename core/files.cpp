@@ -1,10 +1,14 @@
 #include "core/files.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <optional>
+#include <random>
 #include <system_error>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace eugene::core {
@@ -93,23 +97,67 @@ Result<void> check_not_input(const fs::path& output, const fs::path& input, std:
   return {};
 }
 
+std::string random_token() {
+  std::random_device device;
+  char text[17];
+  std::snprintf(text, sizeof text, "%08x%08x", device(), device());
+  return text;
+}
+
+namespace {
+
+// Opens a new file exclusively; the descriptor, or -1 with errno set.
+int create_exclusive(const fs::path& path) {
+  return ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+}
+
+bool write_all(int fd, std::string_view content) {
+  while (!content.empty()) {
+    const ssize_t n = ::write(fd, content.data(), content.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    content.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+Result<std::pair<fs::path, int>> open_temporary(const fs::path& folder, std::string_view stem,
+                                                std::string_view suffix) {
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const fs::path path =
+        folder / ("." + std::string(stem) + ".eugene-tmp." + random_token() + std::string(suffix));
+    const int fd = create_exclusive(path);
+    if (fd >= 0) return std::pair{path, fd};
+    if (errno != EEXIST)
+      return fail(ErrorCode::kCannotWrite,
+                  std::string("cannot create a temporary file: ") + std::strerror(errno), path.string());
+  }
+  return fail(ErrorCode::kCannotWrite, "cannot find a free temporary name", folder.string());
+}
+
+}  // namespace
+
+Result<fs::path> create_temporary(const fs::path& folder, std::string_view stem, std::string_view suffix) {
+  auto created = open_temporary(folder, stem, suffix);
+  if (!created) return std::unexpected(created.error());
+  ::close(created->second);
+  return created->first;
+}
+
 Result<void> write_file_atomic(const fs::path& path, std::string_view content) {
   if (auto usable = check_output_file(path); !usable) return usable;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return fail(ErrorCode::kCannotWrite, "cannot create folder: " + ec.message(), path.string());
-  // The pid keeps concurrent jobs writing into one folder apart.
-  const fs::path temp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) return fail(ErrorCode::kCannotWrite, "cannot create temporary file", path.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      fs::remove(temp, ec);
-      return fail(ErrorCode::kCannotWrite, "write failed", path.string());
-    }
+  auto created = open_temporary(dir, path.filename().string(), "");
+  if (!created) return std::unexpected(created.error());
+  const auto& [temp, fd] = *created;
+  const bool written = write_all(fd, content);
+  const bool closed = ::close(fd) == 0;
+  if (!written || !closed) {
+    fs::remove(temp, ec);
+    return fail(ErrorCode::kCannotWrite, "write failed", path.string());
   }
   fs::rename(temp, path, ec);
   if (ec) {

@@ -35,6 +35,16 @@ Result<void> check_output_file(const std::filesystem::path& path);
 Result<void> check_not_input(const std::filesystem::path& output, const std::filesystem::path& input,
                              std::string_view what);
 
+// A 16-hex-digit token from the system's entropy source, for names no other
+// run can pick. Never in outputs: they must stay deterministic.
+std::string random_token();
+
+// Creates a new empty hidden file in `folder` named ".STEM.eugene-tmp.TOKEN
+// SUFFIX", refusing to follow or reuse anything already there (O_EXCL,
+// O_NOFOLLOW); returns its path. kCannotWrite on failure.
+Result<std::filesystem::path> create_temporary(const std::filesystem::path& folder, std::string_view stem,
+                                               std::string_view suffix);
+
 // Writes `content` atomically (temp + rename) after check_output_file;
 // kCannotWrite on failure.
 Result<void> write_file_atomic(const std::filesystem::path& path, std::string_view content);

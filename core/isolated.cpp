@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -68,6 +69,18 @@ Result<std::string> decode(std::string_view bytes, const std::string& what) {
   std::memcpy(&file_size, bytes.data() + 9, 4);
   if (file_size > bytes.size() - kHead)
     return fail(ErrorCode::kInternal, "garbled reply from the isolated reader");
+  // Only the codes the CLI documents reach its exit status, whatever the child wrote.
+  switch (static_cast<ErrorCode>(code)) {
+    case ErrorCode::kJobsFailed:
+    case ErrorCode::kUsage:
+    case ErrorCode::kBadInput:
+    case ErrorCode::kMissingInput:
+    case ErrorCode::kInternal:
+    case ErrorCode::kCannotWrite:
+      break;
+    default:
+      code = static_cast<std::int32_t>(ErrorCode::kInternal);
+  }
   return std::unexpected(Error{static_cast<ErrorCode>(code), std::string(bytes.substr(kHead + file_size)),
                                std::string(bytes.substr(kHead, file_size)), line});
 }
@@ -82,10 +95,17 @@ std::size_t current_address_space() {
 }
 #endif
 
-[[noreturn]] void child(int fd, const std::function<Result<std::string>()>& work,
+[[noreturn]] void child(int fd, pid_t parent, const std::function<Result<std::string>()>& work,
                         const IsolationLimits& limits) {
+  // A parent killed while the child parses must not leave it running on.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);
   const rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);
+  // CPU time as a second bound beside the parent's wall clock, in case the parent stalls.
+  const auto cpu_seconds = static_cast<rlim_t>(limits.max_seconds) + 2;
+  const rlimit cpu{cpu_seconds, cpu_seconds + 1};  // SIGXCPU first, SIGKILL a second on
+  ::setrlimit(RLIMIT_CPU, &cpu);
 #ifndef EUGENE_ASAN
   const rlim_t memory = current_address_space() + limits.max_extra_memory;
   const rlimit address_space{memory, memory};
@@ -119,6 +139,7 @@ Result<std::string> run_isolated(const std::function<Result<std::string>()>& wor
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0)
     return fail(ErrorCode::kInternal, std::string("cannot create a pipe: ") + std::strerror(errno));
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -127,7 +148,7 @@ Result<std::string> run_isolated(const std::function<Result<std::string>()>& wor
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child(fds[1], work, limits);
+    child(fds[1], parent, work, limits);
   }
   ::close(fds[1]);
 
@@ -166,11 +187,14 @@ Result<std::string> run_isolated(const std::function<Result<std::string>()>& wor
   if (!overrun.empty()) return fail(ErrorCode::kBadInput, overrun, what);
   if (WIFSIGNALED(status)) {
     const int signal = WTERMSIG(status);
+    if (signal == SIGXCPU) return fail(ErrorCode::kBadInput, "used more than its CPU time limit", what);
     return fail(ErrorCode::kBadInput, "crashed (" + signal_name(signal) + ")", what);
   }
-  // A sanitizer turns a crash into its report and exit status 1, without a reply.
-  if (reply.empty() && WIFEXITED(status) && WEXITSTATUS(status) != 0)
-    return fail(ErrorCode::kBadInput, "crashed (exit status " + std::to_string(WEXITSTATUS(status)) + ")", what);
+  // A sanitizer turns a crash into its report and exit status 1; a reply is
+  // trusted only from a child that finished writing it.
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return fail(ErrorCode::kBadInput, "crashed (exit status " + std::to_string(WEXITSTATUS(status)) + ")",
+                what);
   auto result = decode(reply, what);
   if (!result && result.error().file.empty()) result.error().file = what;
   return result;

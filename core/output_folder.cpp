@@ -1,8 +1,11 @@
 #include "core/output_folder.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <cstdio>
+#include <optional>
 #include <set>
 #include <system_error>
 #include <vector>
@@ -64,48 +67,77 @@ std::string refusal(const fs::path& dir) {
 
 bool process_gone(long pid) { return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
 
-// "NAME.partial-123" -> 123 for the given prefix "NAME.partial-", else -1.
-long pid_suffix(const std::string& name, const std::string& prefix) {
-  if (!name.starts_with(prefix) || name.size() == prefix.size()) return -1;
-  long pid = -1;
-  const char* first = name.data() + prefix.size();
-  const char* last = name.data() + name.size();
-  const auto [end, error] = std::from_chars(first, last, pid);
-  return error == std::errc{} && end == last ? pid : -1;
+std::string host_name() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "host";
+  std::string host(name);
+  for (char& c : host)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+  return host.empty() ? "host" : host;
 }
 
-// A leftover may go only when it is empty or carries the marker.
-bool is_ours(const fs::path& dir) {
+// A leftover's name: ".NAME.eugene-KIND.HOST.PID.TOKEN". Hidden, on this
+// host only (a PID means nothing on another machine sharing the folder),
+// and carrying a token its marker repeats, so that a folder is taken for a
+// leftover only when a run of Eugene's made it.
+struct Leftover {
+  long pid = -1;
+  std::string token;
+};
+
+std::string leftover_prefix(const std::string& name, const char* kind) {
+  return "." + name + ".eugene-" + kind + "." + host_name() + ".";
+}
+
+std::optional<Leftover> parse_leftover(const std::string& entry, const std::string& prefix) {
+  if (!entry.starts_with(prefix)) return std::nullopt;
+  const std::string rest = entry.substr(prefix.size());
+  const std::size_t dot = rest.find('.');
+  if (dot == std::string::npos) return std::nullopt;
+  Leftover leftover;
+  const auto [end, error] = std::from_chars(rest.data(), rest.data() + dot, leftover.pid);
+  if (error != std::errc{} || end != rest.data() + dot) return std::nullopt;
+  leftover.token = rest.substr(dot + 1);
+  if (leftover.token.size() != 16) return std::nullopt;
+  return leftover;
+}
+
+// A staging folder of a killed run: its marker names it by its token.
+bool is_our_staging(const fs::path& dir, const std::string& token) {
   std::error_code ec;
   if (fs::symlink_status(dir, ec).type() != fs::file_type::directory) return false;
-  if (fs::is_empty(dir, ec)) return true;
-  return fs::is_regular_file(fs::symlink_status(dir / kOutputMarker, ec));
+  auto marker = read_file(dir / kOutputMarker, kMaxMarkerBytes);
+  return marker && marker->find("\nstaging " + token + "\n") != std::string::npos;
 }
 
 void tidy_leftovers(const fs::path& dir) {
   const fs::path parent = dir.parent_path();
   const std::string name = dir.filename().string();
-  std::vector<fs::path> partial;
-  std::vector<std::pair<long, fs::path>> old;
+  const std::string partial_prefix = leftover_prefix(name, "partial"),
+                    old_prefix = leftover_prefix(name, "old");
+  std::vector<std::pair<fs::path, Leftover>> partial, old;
   std::error_code ec;
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string entry = it->path().filename().string();
-    if (const long pid = pid_suffix(entry, name + ".partial-"); process_gone(pid))
-      partial.push_back(it->path());
-    if (const long pid = pid_suffix(entry, name + ".old-"); process_gone(pid))
-      old.emplace_back(pid, it->path());
+    if (const auto l = parse_leftover(entry, partial_prefix); l && process_gone(l->pid))
+      partial.emplace_back(it->path(), *l);
+    if (const auto l = parse_leftover(entry, old_prefix); l && process_gone(l->pid))
+      old.emplace_back(it->path(), *l);
   }
-  for (const fs::path& p : partial)
-    if (is_ours(p)) fs::remove_all(p, ec);
-  std::sort(old.begin(), old.end());
-  for (auto it = old.rbegin(); it != old.rend(); ++it) {
-    if (!is_ours(it->second)) continue;
+  for (const auto& [path, leftover] : partial)
+    if (is_our_staging(path, leftover.token)) fs::remove_all(path, ec);
+  // The newest replaced output first (by name: a deterministic order).
+  std::sort(old.begin(), old.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [path, leftover] : old) {
+    // A replaced output holds only what its marker lists; anything else
+    // makes it someone's, and it stays where it is.
+    if (fs::symlink_status(path, ec).type() != fs::file_type::directory || !refusal(path).empty()) continue;
     // A kill between the two renames left DIR absent: the last run's output comes back.
     if (fs::symlink_status(dir, ec).type() == fs::file_type::not_found) {
-      fs::rename(it->second, dir, ec);
+      fs::rename(path, dir, ec);
       if (!ec) continue;
     }
-    fs::remove_all(it->second, ec);
+    fs::remove_all(path, ec);
   }
 }
 
@@ -115,7 +147,10 @@ OutputFolder::OutputFolder(fs::path dir, std::string display)
     : dir_(std::move(dir)), display_(std::move(display)) {}
 
 OutputFolder::OutputFolder(OutputFolder&& other) noexcept
-    : dir_(std::move(other.dir_)), display_(std::move(other.display_)), staged_(std::move(other.staged_)) {
+    : dir_(std::move(other.dir_)),
+      display_(std::move(other.display_)),
+      staged_(std::move(other.staged_)),
+      token_(std::move(other.token_)) {
   other.staged_.clear();
 }
 
@@ -143,15 +178,18 @@ Result<OutputFolder> OutputFolder::claim(const fs::path& dir) {
 
 Result<fs::path> OutputFolder::stage() {
   if (!staged_.empty()) return staged_;
-  const fs::path staged = dir_.string() + ".partial-" + std::to_string(::getpid());
+  token_ = random_token();
+  const fs::path staged = dir_.parent_path() / (leftover_prefix(dir_.filename().string(), "partial") +
+                                                std::to_string(::getpid()) + "." + token_);
   std::error_code ec;
-  fs::remove_all(staged, ec);  // an earlier process of this pid's
   if (!fs::create_directory(staged, ec))
     return fail(ErrorCode::kCannotWrite, "cannot create the output folder: " + ec.message(), staged.string());
   staged_ = staged;
   // Marked at once, so that a run killed while writing leaves a folder the
   // next run knows as ours; commit() lists the entries.
-  if (auto marked = write_file_atomic(staged_ / kOutputMarker, kMarkerHeader); !marked)
+  if (auto marked =
+          write_file_atomic(staged_ / kOutputMarker, std::string(kMarkerHeader) + "staging " + token_ + "\n");
+      !marked)
     return std::unexpected(marked.error());
   return staged_;
 }
@@ -168,7 +206,8 @@ Result<void> OutputFolder::commit() {
   if (auto written = write_file_atomic(staged_ / kOutputMarker, marker); !written) return written;
   if (std::string why = refusal(dir_); !why.empty()) return fail(ErrorCode::kCannotWrite, why, display_);
 
-  const fs::path old = dir_.string() + ".old-" + std::to_string(::getpid());
+  const fs::path old = dir_.parent_path() / (leftover_prefix(dir_.filename().string(), "old") +
+                                             std::to_string(::getpid()) + "." + token_);
   const bool had = fs::symlink_status(dir_, ec).type() != fs::file_type::not_found;
   ec.clear();
   if (had) fs::rename(dir_, old, ec);

@@ -152,7 +152,8 @@ nlohmann::ordered_json report_json(const SceneJob& job, const pipeline::RunResul
            {{"note", run.plan.roadmap_note},
             {"nodes", run.plan.roadmap.nodes},
             {"edges", run.plan.roadmap.edges}}},
-          // The rows of the thesis' Tables 4.2-4.6.
+          // The rows of the thesis' Tables 4.2-4.6; a stage run once per try
+          // (animation, tuning) counts the seconds of every try.
           {"timings_s",
            {{"roadmap_load", s("roadmap_load")},
             {"roadmap_learning", s("roadmap_learning")},

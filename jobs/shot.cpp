@@ -88,6 +88,9 @@ core::Result<nlohmann::ordered_json> write_outputs(const fs::path& dir, const Sc
   });
   nlohmann::ordered_json files = nlohmann::json::array();
   for (const auto& [name, write] : outputs) {
+    // Every output is a file directly in the folder, whatever a name holds.
+    if (fs::path(name).filename() != fs::path(name) || name.starts_with("."))
+      return core::fail(core::ErrorCode::kInternal, "output name '" + name + "' is not a plain file name");
     core::StageContext file_context;
     {
       const auto timer = file_context.time(name);

@@ -124,6 +124,8 @@ void Planner::Impl::search(PlanOutcome& outcome, const Forbidden& forbidden, std
     return cost_lower_bound(roadmap.nodes()[node].q, goal, learn.path, model.object_radius());
   };
   std::optional<std::vector<int>> nodes;
+  // A loaded roadmap's edges are checked lazily, on the paths found. This ends:
+  // a pass that is not clean drops at least one edge of a finite roadmap.
   for (;;) {
     Forbidden avoided = forbidden;
     avoided.insert(invalid.begin(), invalid.end());
@@ -176,6 +178,12 @@ Planner::~Planner() = default;
 core::Result<Planner> Planner::make(std::shared_ptr<const ReducedModel> model,
                                     const PlannerSettings& settings) {
   const scenes::Scene& scene = model->scene();
+  // The model was built with its own settings; a planner told otherwise
+  // would report figures for a model it does not use.
+  if (settings.model.collision_margin != model->settings().collision_margin ||
+      settings.model.max_tilt != model->settings().max_tilt)
+    return core::fail(core::ErrorCode::kInternal,
+                      "planner settings: model settings differ from the model's own");
   PlannerSettings s = settings;
   s.path.resolution = scene.planning.resolution;
   if (auto reason = s.validate(); !reason.empty()) {

@@ -348,10 +348,14 @@ class SceneReader {
   }
   std::optional<RenderScene> scene() {
     RenderScene s;
+    // The fewest bytes each element takes, so that a garbled count cannot
+    // make the reader allocate more than the reply could hold.
+    constexpr std::size_t kMesh = 3 * sizeof(std::uint64_t) + sizeof(RenderMesh::material);
+    constexpr std::size_t kCamera = sizeof(std::uint64_t) + 2 * sizeof(core::Vec3) + sizeof(double);
     pod(s.fps), pod(s.frame_count);
-    s.fixed.resize(count(1));
+    s.fixed.resize(count(kMesh));
     for (RenderMesh& m : s.fixed) mesh(m);
-    s.skinned.resize(count(1));
+    s.skinned.resize(count(kMesh + sizeof(std::uint64_t)));
     for (SkinnedMesh& m : s.skinned) {
       mesh(m.mesh);
       m.influences.resize(m.mesh.positions.size());
@@ -362,13 +366,13 @@ class SceneReader {
         for (Eigen::Affine3d& a : frame) affine(a);
       }
     }
-    s.rigid.resize(count(1));
+    s.rigid.resize(count(kMesh + sizeof(std::uint64_t)));
     for (RigidMesh& m : s.rigid) {
       mesh(m.mesh);
       m.track.resize(count(16 * sizeof(double)));
       for (Eigen::Affine3d& a : m.track) affine(a);
     }
-    s.cameras.resize(count(1));
+    s.cameras.resize(count(kCamera));
     for (scenes::Camera& c : s.cameras) text(c.name), pod(c.eye), pod(c.target), pod(c.fov);
     if (!ok_ || at_ != bytes_.size()) return std::nullopt;
     return s;

@@ -37,15 +37,16 @@ core::Result<VideoFile> VideoFile::open(const std::filesystem::path& path, int w
   if (auto usable = core::check_output_file(path); !usable) return std::unexpected(usable.error());
   auto state = std::make_unique<State>();
   state->path = path;
-  // The container is chosen from the extension, so the temporary keeps it.
-  state->temporary =
-      path.parent_path() / ("." + path.stem().string() + ".partial" + path.extension().string());
   state->width = width;
   state->height = height;
   const std::filesystem::path folder = path.parent_path().empty() ? "." : path.parent_path();
   if (!std::filesystem::is_directory(folder))
     return core::fail(core::ErrorCode::kCannotWrite,
                       "video: no folder " + folder.string() + " for " + path.string());
+  // The container is chosen from the extension, so the temporary keeps it.
+  auto temporary = core::create_temporary(folder, path.stem().string(), path.extension().string());
+  if (!temporary) return std::unexpected(temporary.error());
+  state->temporary = *temporary;
   try {
     // FFmpeg only: other backends (GStreamer) would be tried first and print noise.
     if (!state->writer.open(state->temporary.string(), cv::CAP_FFMPEG,

@@ -199,12 +199,14 @@ class GltfCheck {
       const auto n = static_cast<unsigned long long>(*count);
       if (*view < 0) {
         // All zeros, allocated by the reader: as large as any real data may be.
-        if (n * element > c_.limits.max_triangles * 3 * 64)
+        if (n > c_.limits.max_triangles * 3 * 64 / element)
           return c_.refuse(where + " declares " + std::to_string(n) + " elements without data");
       } else {
         const View& v = views_[static_cast<std::size_t>(*view)];
         const unsigned long long stride = v.stride != 0 ? v.stride : element;
-        if (static_cast<unsigned long long>(*offset) + stride * (n - 1) + element > v.length)
+        // n and offset ≤ length first, so that the sum below stays far from overflow.
+        if (n > v.length || static_cast<unsigned long long>(*offset) > v.length ||
+            static_cast<unsigned long long>(*offset) + stride * (n - 1) + element > v.length)
           return c_.refuse(where + " declares " + std::to_string(n) +
                            " elements, more than its bufferView holds");
       }
@@ -216,6 +218,7 @@ class GltfCheck {
   Result<void> meshes() {
     auto list = array(doc_, "meshes", "");
     if (!list) return std::unexpected(list.error());
+    unsigned long long all_triangles = 0;
     for (std::size_t m = 0; m < (*list)->size(); ++m) {
       const json& mesh = (**list)[m];
       const std::string where = at("meshes", m);
@@ -246,6 +249,11 @@ class GltfCheck {
           triangles += n > 2 ? n - 2 : 0;
       }
       mesh_triangles_.push_back(triangles);
+      // The importer reads every mesh, whether a node places it or not.
+      all_triangles += triangles;
+      if (all_triangles > c_.limits.max_triangles)
+        return c_.refuse("its meshes hold " + std::to_string(all_triangles) +
+                         " triangles, over the limit of " + std::to_string(c_.limits.max_triangles));
     }
     return {};
   }

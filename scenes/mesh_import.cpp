@@ -19,6 +19,7 @@
 
 #include <assimp/BaseImporter.h>
 #include <assimp/DefaultIOSystem.h>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/importerdesc.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -66,36 +67,48 @@ const AllowedExtension* find_allowed(const std::string& extension) {
 }
 
 // Opens files for reading only, and only inside the mesh file's folder tree
-// and under the size cap, so what a mesh references (.bin buffers, .mtl
-// libraries, COLLADA images) can neither leave that folder nor be unbounded.
+// (symbolic links resolved) and under the size cap, so what a mesh references
+// (.bin buffers, .mtl libraries, COLLADA images) can neither leave that folder
+// nor be unbounded. The mesh file itself is served from the bytes the checks
+// read, so a file replaced in between cannot reach the importer unchecked.
 class FolderIoSystem : public Assimp::DefaultIOSystem {
  public:
-  FolderIoSystem(fs::path root, std::uintmax_t max_bytes) : root_(std::move(root)), max_bytes_(max_bytes) {}
+  FolderIoSystem(const fs::path& main, std::string_view main_bytes, std::uintmax_t max_bytes)
+      : main_(canonical(main)), root_(main_.parent_path()), main_bytes_(main_bytes), max_bytes_(max_bytes) {}
 
   bool Exists(const char* file) const override {
-    return allowed(file) && Assimp::DefaultIOSystem::Exists(file);
+    const fs::path real = canonical(file);
+    return real == main_ || (allowed(real) && Assimp::DefaultIOSystem::Exists(file));
   }
 
   Assimp::IOStream* Open(const char* file, const char* mode) override {
-    if (file == nullptr || mode == nullptr || std::string(mode).find_first_of("wa+") != std::string::npos ||
-        !allowed(file))
+    if (file == nullptr || mode == nullptr || std::string(mode).find_first_of("wa+") != std::string::npos)
       return nullptr;
+    const fs::path real = canonical(file);
+    if (real == main_)
+      return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(main_bytes_.data()),
+                                        main_bytes_.size());
+    if (!allowed(real)) return nullptr;
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec) || fs::file_size(file, ec) > max_bytes_ || ec) return nullptr;
-    return Assimp::DefaultIOSystem::Open(file, mode);
+    if (!fs::is_regular_file(real, ec) || fs::file_size(real, ec) > max_bytes_ || ec) return nullptr;
+    return Assimp::DefaultIOSystem::Open(real.c_str(), mode);
   }
 
  private:
-  bool allowed(const char* file) const {
-    if (file == nullptr) return false;
+  // The file's real path, empty when it cannot be resolved.
+  static fs::path canonical(const fs::path& file) {
     std::error_code ec;
-    const fs::path normal = fs::absolute(file, ec).lexically_normal();
-    if (ec) return false;
-    const auto [r, f] = std::mismatch(root_.begin(), root_.end(), normal.begin(), normal.end());
+    fs::path real = fs::weakly_canonical(fs::absolute(file, ec), ec);
+    return ec ? fs::path() : real;
+  }
+  bool allowed(const fs::path& real) const {
+    if (real.empty()) return false;
+    const auto [r, f] = std::mismatch(root_.begin(), root_.end(), real.begin(), real.end());
     return r == root_.end();
   }
 
-  fs::path root_;  // absolute, lexically normal
+  fs::path main_, root_;  // canonical
+  std::string_view main_bytes_;
   std::uintmax_t max_bytes_;
 };
 
@@ -337,14 +350,14 @@ core::Result<TriangleMesh> import_mesh(const fs::path& path, const MeshImportSet
   const CollectLimits limits{settings.max_triangles, settings.triangle_cap_note, settings.max_coordinate};
   const Eigen::Matrix4d to_output =
       file_to_output(settings.up_axis, allowed->format, settings.metres_per_unit);
-  const fs::path root = fs::absolute(path, ec).lexically_normal().parent_path();
   // assimp runs in a child process: whatever it does with the file, this one
   // gets the mesh or an error.
   auto reply = core::run_isolated(
       [&]() -> core::Result<std::string> {
         Assimp::Importer importer;
         keep_only_allowed_importers(importer);
-        importer.SetIOHandler(new FolderIoSystem(root, settings.max_file_bytes));  // the importer owns it
+        importer.SetIOHandler(
+            new FolderIoSystem(path, *bytes, settings.max_file_bytes));  // the importer owns it
         const aiScene* scene = importer.ReadFile(
             name, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
         if (scene == nullptr) {

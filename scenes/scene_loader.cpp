@@ -105,7 +105,7 @@ Result<PlanningSettings> read_planning(Fields& top, double metres_per_unit) {
   auto max_nodes = fields->integer("max_nodes", 2, 1'000'000, settings.max_nodes);
   auto budget = fields->number("time_budget", kTimeBudget, 1.0, settings.time_budget);
   auto resolution = fields->number("resolution", kResolution, metres_per_unit, settings.resolution);
-  auto tries = fields->integer("max_tries", 1, 1000, settings.max_tries);
+  auto tries = fields->integer("max_tries", 1, 100, settings.max_tries);
   if (!stop_after) return std::unexpected(stop_after.error());
   if (!max_nodes) return std::unexpected(max_nodes.error());
   if (!budget) return std::unexpected(budget.error());
@@ -159,13 +159,20 @@ Result<void> read_cameras(Loader& loader, Fields& top, Scene& scene) {
   return {};
 }
 
+// The scene's own search-path entries stay inside its folder tree: only the
+// command line (--search-path) may widen where meshes come from.
 Result<void> read_search_path(Loader& loader, Fields& top, const SceneLoadOptions& options) {
   if (const YAML::Node entries = top.take("search_path")) {
     if (!entries.IsSequence()) return top.error("search_path", "expected a list of folders");
     for (const auto& entry : entries) {
       if (!entry.IsScalar()) return key_error(loader.context, entry, "search_path", "expected a folder");
-      const fs::path dir = fs::path(entry.Scalar()).is_absolute() ? fs::path(entry.Scalar())
-                                                                  : loader.base_dir / entry.Scalar();
+      const fs::path dir = loader.base_dir / entry.Scalar();
+      if (fs::path(entry.Scalar()).is_absolute() || !lies_in(dir, loader.base_dir)) {
+        return key_error(
+            loader.context, entry, "search_path",
+            "'" + entry.Scalar() +
+                "' lies outside the scene's folder: give it on the command line (--search-path)");
+      }
       loader.search_path.push_back(dir);
     }
   }
@@ -235,6 +242,8 @@ Result<Scene> read_scene(Loader& loader, const YAML::Node& root, const fs::path&
 
   const YAML::Node environment = top->take("environment");
   if (environment && !environment.IsSequence()) return top->error("environment", "expected a list of bodies");
+  if (environment && environment.size() > kMaxBodies)
+    return top->error("environment", "more than " + std::to_string(kMaxBodies) + " bodies");
   std::set<std::string> names;
   for (std::size_t i = 0; environment && i < environment.size(); ++i) {
     const std::string path = "environment[" + std::to_string(i) + "]";

@@ -45,17 +45,7 @@ Result<Transform> read_pose(Loader& loader, Fields& parent, const std::string& k
 
 namespace {
 
-// Whether `path` (absolute, normal) lies in `dir` or below it, lexically.
-
-bool lies_in(const fs::path& path, const fs::path& dir) {
-  std::error_code ec;
-  const fs::path root = fs::absolute(dir, ec).lexically_normal();
-  const auto [r, p] = std::mismatch(root.begin(), root.end(), path.begin(), path.end());
-  return !ec && (r == root.end() || (std::next(r) == root.end() && r->empty()));
-}
-
 // An existing file, or why not; never throws (a symbolic-link loop is a reason).
-
 std::string file_problem(const fs::path& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -66,9 +56,8 @@ std::string file_problem(const fs::path& path) {
 }
 
 // Mesh paths stay inside the scene file's folder tree or a search-path
-
-// folder: a scene (perhaps someone else's) names meshes, not arbitrary files.
-
+// folder, symbolic links resolved: a scene (perhaps someone else's) names
+// meshes, not arbitrary files.
 Result<fs::path> resolve_mesh_path(const Loader& loader, const Fields& fields, const std::string& key,
                                    const std::string& uri) {
   for (const std::string scheme : {"package://", "model://"}) {
@@ -78,6 +67,8 @@ Result<fs::path> resolve_mesh_path(const Loader& loader, const Fields& fields, c
     for (const fs::path& dir : loader.search_path) {
       const fs::path candidate = dir / rest;
       const std::string problem = file_problem(candidate);
+      if (problem.empty() && !lies_in(candidate, dir))
+        return fields.error(key, "'" + uri + "' leads out of the search path (a symbolic link)");
       if (problem.empty()) return candidate;
       if (problem != "does not exist") return fields.error(key, "'" + candidate.string() + "' " + problem);
     }
@@ -89,15 +80,23 @@ Result<fs::path> resolve_mesh_path(const Loader& loader, const Fields& fields, c
   std::error_code ec;
   const fs::path path = fs::absolute(fs::path(uri).is_absolute() ? fs::path(uri) : loader.base_dir / uri, ec)
                             .lexically_normal();
-  bool inside = lies_in(path, loader.base_dir);
-  for (const fs::path& dir : loader.search_path) inside = inside || lies_in(path, dir);
-  if (!inside) {
+  // Named inside first, then a file, then inside once links are resolved:
+  // each failure gets its own reason.
+  const auto inside = [&](const auto& test) {
+    bool found = test(path, loader.base_dir);
+    for (const fs::path& dir : loader.search_path) found = found || test(path, dir);
+    return found;
+  };
+  if (!inside(lies_in_lexically)) {
     return fields.error(key, "mesh file '" + uri +
-                                 "' lies outside the scene's folder and the search path (add its folder to "
-                                 "search_path)");
+                                 "' lies outside the scene's folder and the search path (give its folder "
+                                 "with --search-path)");
   }
   if (const std::string problem = file_problem(path); !problem.empty())
     return fields.error(key, "mesh file '" + path.string() + "' " + problem);
+  if (!inside(lies_in))
+    return fields.error(
+        key, "mesh file '" + uri + "' leads out of the scene's folder and the search path (a symbolic link)");
   return path;
 }
 
@@ -123,10 +122,22 @@ Result<Shape> read_mesh(Loader& loader, Fields& fields) {
   settings.max_triangles = std::min(settings.max_triangles, kMaxSceneTriangles - loader.triangles);
   if (auto done = fields.finish(); !done) return std::unexpected(done.error());
   settings.triangle_cap_note = "a scene's meshes may hold " + std::to_string(kMaxSceneTriangles) + " in all";
-  auto mesh = import_mesh(*path, settings);
-  if (!mesh) return fields.error("file", "'" + path->string() + "': " + mesh.error().message);
-  loader.triangles += mesh->triangles.size();
-  return Shape(std::move(*mesh));
+  std::error_code ec;
+  const auto key =
+      std::tuple{fs::weakly_canonical(*path, ec).string(), *scale, static_cast<int>(settings.up_axis)};
+  auto known = loader.imported.find(key);
+  if (known == loader.imported.end()) {
+    if (loader.imported.size() >= kMaxMeshFiles)
+      return fields.error("file", "more than " + std::to_string(kMaxMeshFiles) + " mesh files in one scene");
+    auto mesh = import_mesh(*path, settings);
+    if (!mesh) return fields.error("file", "'" + path->string() + "': " + mesh.error().message);
+    known = loader.imported.emplace(key, std::move(*mesh)).first;
+  }
+  if (known->second.triangles.size() > kMaxSceneTriangles - loader.triangles)
+    return fields.error("file", "'" + path->string() + "': the scene's meshes would hold more than " +
+                                    std::to_string(kMaxSceneTriangles) + " triangles");
+  loader.triangles += known->second.triangles.size();
+  return Shape(known->second);
 }
 
 // Exactly one of box, cylinder, sphere, capsule, mesh.
@@ -217,6 +228,10 @@ Result<Actor> read_actor(Loader& loader, const YAML::Node& node, const std::stri
   if (!name) return std::unexpected(name.error());
   // Exports name an actor's joints "<actor>:<joint>".
   if (name->find(':') != std::string::npos) return fields->error("name", "must not contain ':'");
+  // It also names the actor's BVH file in the output folder: a plain file
+  // name, never a path.
+  if (name->empty() || name->find_first_of("/\\") != std::string::npos || name->front() == '.')
+    return fields->error("name", "must be a plain file name (no '/', '\\', no leading '.')");
   actor.name = *name;
   auto kind = fields->text("kind", "human");
   if (!kind) return std::unexpected(kind.error());
@@ -273,6 +288,8 @@ Result<CarriedObject> read_object(Loader& loader, Fields& top, const std::vector
   if (!parts || !parts.IsSequence() || parts.size() == 0) {
     return fields->error("parts", "expected a non-empty list of bodies");
   }
+  if (parts.size() > kMaxBodies)
+    return fields->error("parts", "more than " + std::to_string(kMaxBodies) + " bodies");
   for (std::size_t i = 0; i < parts.size(); ++i) {
     auto part = read_body(loader, parts[i], fields->path("parts") + "[" + std::to_string(i) + "]", false);
     if (!part) return std::unexpected(part.error());
@@ -335,6 +352,23 @@ Result<CarriedObject> read_object(Loader& loader, Fields& top, const std::vector
   }
   if (auto done = fields->finish(); !done) return std::unexpected(done.error());
   return object;
+}
+
+bool lies_in_lexically(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path root = fs::absolute(dir, ec).lexically_normal();
+  const fs::path normal = fs::absolute(path, ec).lexically_normal();
+  const auto [r, p] = std::mismatch(root.begin(), root.end(), normal.begin(), normal.end());
+  return !ec && (r == root.end() || (std::next(r) == root.end() && r->empty()));
+}
+
+bool lies_in(const fs::path& path, const fs::path& dir) {
+  std::error_code ec, ec_root;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path root = fs::weakly_canonical(fs::absolute(dir, ec_root), ec_root);
+  if (ec || ec_root) return false;
+  const auto [r, p] = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
+  return r == root.end() || (std::next(r) == root.end() && r->empty());
 }
 
 }  // namespace eugene::scenes::scene_parts

@@ -5,6 +5,9 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <map>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/error.h"
@@ -34,6 +37,10 @@ inline constexpr std::size_t kMaxActors = 16;
 // All meshes of a scene together: FCL's bounding-volume trees take some
 // 700 bytes a triangle, so this keeps a scene within about 1.5 GB.
 inline constexpr std::size_t kMaxSceneTriangles = 2'000'000;
+// Bodies in the environment or in the carried object, and distinct mesh
+// files (each imported once, in a child process) in a scene.
+inline constexpr std::size_t kMaxBodies = 4096;
+inline constexpr std::size_t kMaxMeshFiles = 256;
 
 struct Loader {
   YamlContext context;
@@ -41,7 +48,16 @@ struct Loader {
   std::vector<std::filesystem::path> search_path;
   double metres_per_unit = 1.0;
   std::size_t triangles = 0;  // in the meshes read so far
+  // Meshes imported so far, by resolved file, scale and up axis: a file placed
+  // many times is read once.
+  std::map<std::tuple<std::string, double, int>, TriangleMesh> imported;
 };
+
+// Whether `path` lies in `dir` or below it once both are resolved (symbolic
+// links followed as far as they exist).
+bool lies_in(const std::filesystem::path& path, const std::filesystem::path& dir);
+// The same by the names alone, links not followed.
+bool lies_in_lexically(const std::filesystem::path& path, const std::filesystem::path& dir);
 
 core::Result<core::Transform> read_pose(Loader& loader, Fields& parent, const std::string& key,
                                         bool required);

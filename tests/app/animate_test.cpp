@@ -106,7 +106,7 @@ TEST(Animate, AnImpossibleTaskExitsOneWithOnlyAReport) {
   EXPECT_EQ(report["failed_stage"], "plan");
   // No staging folder is left beside DIR.
   for (const auto& entry : fs::directory_iterator(dir.parent_path())) {
-    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
+    EXPECT_EQ(entry.path().filename().string().find("eugene-partial"), std::string::npos);
   }
 }
 

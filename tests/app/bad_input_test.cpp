@@ -525,6 +525,41 @@ std::vector<Case> corpus() {
                         " --quiet";
                },
                65, "Too many levels of symbolic links", "scene.yaml"});
+  c.push_back({"scene_mesh_symlink_out",
+               [](const fs::path& dir) {
+                 const fs::path outside = dir.parent_path() / (dir.filename().string() + "-outside.obj");
+                 write(outside, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+                 fs::create_symlink(outside, dir / "a.obj");
+                 write(dir / "scene.yaml", with_mesh("a.obj"));
+                 return "plan " + quoted(dir / "scene.yaml") + " -o " + quoted(dir / "plan.json") +
+                        " --quiet";
+               },
+               65, "leads out of the scene's folder and the search path (a symbolic link)", "scene.yaml"});
+  c.push_back({"gltf_buffer_symlink_out",
+               [](const fs::path& dir) {
+                 const fs::path outside = dir.parent_path() / (dir.filename().string() + "-outside.bin");
+                 write(outside, triangle_bin());
+                 fs::create_symlink(outside, dir / "b.bin");
+                 json doc = triangle_gltf();
+                 doc["buffers"][0]["uri"] = "b.bin";
+                 write(dir / "m.gltf", doc.dump());
+                 write(dir / "scene.yaml", with_mesh("m.gltf"));
+                 return "plan " + quoted(dir / "scene.yaml") + " -o " + quoted(dir / "plan.json") +
+                        " --quiet";
+               },
+               65, "cannot import mesh", "scene.yaml"});
+  c.push_back(scene_case(
+      "scene_search_path_absolute", [] { return mariachi("fps: 30", "fps: 30\nsearch_path: [/usr/share]"); },
+      "search_path: '/usr/share' lies outside the scene's folder"));
+  c.push_back(scene_case(
+      "scene_search_path_up", [] { return mariachi("fps: 30", "fps: 30\nsearch_path: [../..]"); },
+      "search_path: '../..' lies outside the scene's folder"));
+  c.push_back(scene_case(
+      "scene_actor_name_path", [] { return mariachi("name: eugenio", "name: ../../escaped"); },
+      "actors[0].name: must be a plain file name"));
+  c.push_back(scene_case(
+      "scene_actor_name_hidden", [] { return mariachi("name: eugenio", "name: .eugene-output"); },
+      "actors[0].name: must be a plain file name"));
   c.push_back(scene_case(
       "scene_package_escapes", [] { return with_mesh("package://pkg/../../x.obj"); },
       "'package://pkg/../../x.obj' leaves the search path"));

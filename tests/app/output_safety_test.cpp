@@ -59,7 +59,7 @@ TEST(OutputSafety, AnimateNeverReplacesAFileTheInputSceneOrSomeoneElsesFolder) {
   EXPECT_NE(inside.err.find("is inside the output folder"), std::string::npos) << inside.err;
   EXPECT_EQ(slurp(dir / "ours" / "scene.yaml"), scene_text);
   for (const auto& entry : fs::directory_iterator(dir))
-    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find("eugene-partial"), std::string::npos) << entry.path();
 }
 
 TEST(OutputSafety, AnimateWritesThroughATrailingSlashAndReplacesItsOwnOutput) {

@@ -25,6 +25,22 @@ TEST(Files, AtomicWriteReplacesContentAndLeavesNoTemporary) {
   EXPECT_EQ(entries, 1);
 }
 
+TEST(Files, TemporariesAreNewHiddenFilesWithNamesOfTheirOwn) {
+  const fs::path dir = testing::temp_dir("files_temporary");
+  auto a = create_temporary(dir, "clip", ".mp4");
+  auto b = create_temporary(dir, "clip", ".mp4");
+  ASSERT_TRUE(a) << a.error().what();
+  ASSERT_TRUE(b) << b.error().what();
+  EXPECT_NE(*a, *b);
+  for (const fs::path& p : {*a, *b}) {
+    EXPECT_TRUE(fs::is_regular_file(p));
+    EXPECT_EQ(fs::file_size(p), 0u);
+    EXPECT_TRUE(p.filename().string().starts_with(".clip.eugene-tmp."));
+    EXPECT_EQ(p.extension(), ".mp4");
+  }
+  EXPECT_FALSE(create_temporary(dir / "absent", "clip", ".mp4"));
+}
+
 TEST(Files, ReadRefusesFilesOverTheCapBeforeReading) {
   const fs::path file = testing::temp_dir("files_cap") / "big.txt";
   ASSERT_TRUE(write_file_atomic(file, std::string(1000, 'x')));

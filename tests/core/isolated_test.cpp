@@ -27,6 +27,17 @@ TEST(Isolated, ResultsAndErrorsComeBackWhole) {
   EXPECT_EQ(failed.error().code, ErrorCode::kBadInput);
 }
 
+TEST(Isolated, AnErrorCodeTheCliDoesNotDocumentBecomesInternal) {
+  auto odd = run_isolated(
+      []() -> Result<std::string> {
+        return std::unexpected(Error{static_cast<ErrorCode>(139), "odd", "", 0});
+      },
+      "odd.obj");
+  ASSERT_FALSE(odd);
+  EXPECT_EQ(odd.error().code, ErrorCode::kInternal);
+  EXPECT_EQ(odd.error().what(), "odd.obj: odd");
+}
+
 TEST(Isolated, ACrashIsAnErrorNamingTheSignal) {
   auto crashed = run_isolated(
       []() -> Result<std::string> {

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -126,29 +127,50 @@ TEST(OutputFolder, AnUncommittedRunLeavesNothing) {
   EXPECT_EQ(slurp(dir / "a.txt"), "kept");
 }
 
+// The hidden name a leftover of this host has (core/output_folder.h).
+std::string leftover(const std::string& kind, long pid, const std::string& token) {
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  std::string name(host);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+  return ".out.eugene-" + kind + "." + name + "." + std::to_string(pid) + "." + token;
+}
+
 TEST(OutputFolder, LeftoversOfKilledRunsAreRemovedOrRestored) {
   const fs::path parent = testing::temp_dir("output_folder_leftovers");
   const fs::path dir = parent / "out";
-  const long gone = dead_pid();
-  // A run killed while writing: its staging folder, with the marker or empty.
-  fs::create_directory(parent / ("out.partial-" + std::to_string(gone)));
-  std::ofstream(parent / ("out.partial-" + std::to_string(gone)) / kOutputMarker) << "x\n";
-  fs::create_directory(parent / ("out.partial-" + std::to_string(gone + 1000000)));
+  // A run killed while writing (the child leaves without its destructors).
+  const pid_t child = ::fork();
+  if (child == 0) {
+    auto folder = OutputFolder::claim(dir);
+    if (folder && folder->stage()) (void)write_file_atomic(*folder->stage() / "half.glb", "half");
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_EQ(entries(parent).size(), 1u) << "the killed run's staging folder";
   // A run killed between its two renames: DIR is gone, the previous output waits.
   ASSERT_TRUE(run_into(parent / "previous", "a.txt", "previous run"));
-  fs::rename(parent / "previous", parent / ("out.old-" + std::to_string(gone)));
-  // Someone's folder that merely looks like a leftover is not ours: kept.
-  fs::create_directory(parent / ("out.old-" + std::to_string(gone + 1)));
-  std::ofstream(parent / ("out.old-" + std::to_string(gone + 1)) / "theirs.txt") << "theirs";
+  const long gone = dead_pid();
+  fs::rename(parent / "previous", parent / leftover("old", gone, "0123456789abcdef"));
+  // Folders that merely look like leftovers are not ours: kept, whatever their name.
+  const std::string theirs_old = leftover("old", gone, "fedcba9876543210");
+  ASSERT_TRUE(run_into(parent / "theirs", "b.txt", "an output they added to"));
+  std::ofstream(parent / "theirs" / "notes.txt") << "theirs";
+  fs::rename(parent / "theirs", parent / theirs_old);
+  const std::string theirs_partial = leftover("partial", gone, "00000000ffffffff");
+  fs::create_directory(parent / theirs_partial);
+  std::ofstream(parent / theirs_partial / kOutputMarker) << "eugene output folder\nstaging another\n";
   // A live process's staging folder is kept.
-  fs::create_directory(parent / ("out.partial-" + std::to_string(::getpid() + 0)));
+  const std::string live = leftover("partial", ::getpid(), "aaaaaaaaaaaaaaaa");
+  fs::create_directory(parent / live);
 
   auto folder = OutputFolder::claim(dir);
   ASSERT_TRUE(folder) << folder.error().what();
   EXPECT_EQ(slurp(dir / "a.txt"), "previous run");  // restored before anything else
-  EXPECT_EQ(entries(parent), (std::set<std::string>{"out", "out.old-" + std::to_string(gone + 1),
-                                                    "out.partial-" + std::to_string(::getpid())}));
-  EXPECT_EQ(slurp(parent / ("out.old-" + std::to_string(gone + 1)) / "theirs.txt"), "theirs");
+  EXPECT_EQ(entries(parent), (std::set<std::string>{"out", theirs_old, theirs_partial, live}));
+  EXPECT_EQ(slurp(parent / theirs_old / "notes.txt"), "theirs");
 }
 
 }  // namespace
