@@ -78,6 +78,8 @@ core::Result<int> run_animate(const Argv& argv) {
   auto run = jobs::run_shot(*job, *formats, *folder, context);
   if (!run) return std::unexpected(run.error());
 
+  for (const std::string& warning : run->warnings)
+    std::fprintf(stderr, "eugene animate: warning: %s\n", warning.c_str());
   if (!run->ok) {
     std::fprintf(stderr, "eugene animate: %s failed: %s\n", run->failed_stage.c_str(), run->reason.c_str());
     return 1;

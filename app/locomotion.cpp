@@ -12,7 +12,9 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "core/files.h"
+#include "jobs/reports.h"
 #include "locomotion/locomotion.h"
+#include "locomotion/naturalness.h"
 #include "locomotion/path_spec.h"
 #include "locomotion/quality.h"
 #include "mocap/bvh.h"
@@ -79,6 +81,12 @@ core::Result<int> run_locomotion(const Argv& argv) {
   const locomotion::ContactHeight height = locomotion::contact_height(
       result->clip, roles, planted, library->ankle_rest_height(), library->toe_rest_height());
   const locomotion::LocomotionReport& report = result->report;
+  const locomotion::GaitShape gait = locomotion::gait_shape(result->clip, roles, *trajectory);
+  const locomotion::GaitShape source_gait =
+      locomotion::source_gait_shape(*library, locomotion::median_walking_speed(*trajectory));
+  const locomotion::FloorSlide slide = locomotion::floor_slide(result->clip, roles);
+  const locomotion::RestPoses rest = locomotion::rest_poses(result->clip, roles, *trajectory);
+  const std::string warning = locomotion::hull_coverage_warning(report);
 
   // The report is written before the clip so that a failure leaves neither.
   nlohmann::ordered_json json = {
@@ -94,6 +102,11 @@ core::Result<int> run_locomotion(const Argv& argv) {
       {"continuity",
        {{"max_joint_step_rad", jumps.max_joint_step_rad}, {"max_angular_speed", jumps.max_angular_speed}}},
       {"outside_hull_frames", report.outside_hull_frames},
+      {"uncovered_hull_frames", report.uncovered_frames},
+      {"walking", jobs::gait_json(gait, source_gait)},
+      {"floor_slide", jobs::floor_slide_json(slide, result->clip.skeleton)},
+      {"rest_poses", jobs::rest_json(rest)},
+      {"warnings", warning.empty() ? nlohmann::json::array() : nlohmann::json::array({warning})},
       {"play_rate", {{"min", report.min_play_rate}, {"max", report.max_play_rate}}},
       {"play_rate_clamped_frames", report.play_rate_clamped_frames},
       {"rest_frames", report.rest_frames}};
@@ -103,6 +116,7 @@ core::Result<int> run_locomotion(const Argv& argv) {
     }
   }
   if (auto saved = mocap::save_bvh(*output, result->clip); !saved) return std::unexpected(saved.error());
+  if (!warning.empty()) std::fprintf(stderr, "eugene locomotion: warning: %s\n", warning.c_str());
   if (!args->flag("--quiet")) {
     std::printf("%d frames at %g fps, %d joints -> %s\n", result->clip.frame_count(), fps,
                 result->clip.skeleton.size(), output->c_str());
@@ -111,6 +125,16 @@ core::Result<int> run_locomotion(const Argv& argv) {
         skate.mean_mm, skate.max_mm, path.rms_cm, path.max_cm, path.max_heading_deg);
     std::printf("contact height within %.1f mm; largest joint step %.3f rad; %d frames outside the hull\n",
                 1000.0 * height.max_abs_error_m, jumps.max_joint_step_rad, report.outside_hull_frames);
+    std::printf(
+        "walking: stance knee bends to %.1f deg (library %.1f), pelvis at %.3f m (library %.3f); floor slide "
+        "worst %.1f cm, %d of %d runs over 3 cm\n",
+        gait.min_stance_knee_deg, source_gait.min_stance_knee_deg, gait.median_pelvis_height_m,
+        source_gait.median_pelvis_height_m, slide.worst_cm, slide.runs_over_limit, slide.runs);
+    if (rest.frames > 0) {
+      std::printf("standing: %d frames, %d not flat (a heel or toe up to %.1f cm), feet %.2f..%.2f m apart\n",
+                  rest.frames, rest.frames_not_flat, 100.0 * rest.worst_lift_m, rest.min_feet_apart_m,
+                  rest.max_feet_apart_m);
+    }
   }
   return 0;
 }

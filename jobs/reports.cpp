@@ -12,6 +12,34 @@ nlohmann::ordered_json configuration_json(const planning::Configuration& q) {
           {"object_rotation_wxyz", {r.w(), r.x(), r.y(), r.z()}}};
 }
 
+}  // namespace
+
+nlohmann::ordered_json gait_json(const locomotion::GaitShape& output, const locomotion::GaitShape& source) {
+  return {{"frames", output.frames},
+          {"stance_knee_flexion_min_deg",
+           {{"output", output.min_stance_knee_deg}, {"source", source.min_stance_knee_deg}}},
+          {"pelvis_height_median_m",
+           {{"output", output.median_pelvis_height_m}, {"source", source.median_pelvis_height_m}}}};
+}
+
+nlohmann::ordered_json floor_slide_json(const locomotion::FloorSlide& slide,
+                                        const mocap::Skeleton& skeleton) {
+  return {{"runs", slide.runs},
+          {"runs_over_3cm", slide.runs_over_limit},
+          {"worst_cm", slide.worst_cm},
+          {"worst_joint", slide.worst_joint >= 0 ? skeleton.joints[slide.worst_joint].name : ""},
+          {"worst_frames", {slide.worst_first, slide.worst_last}}};
+}
+
+nlohmann::ordered_json rest_json(const locomotion::RestPoses& rest) {
+  return {{"frames", rest.frames},
+          {"frames_not_flat", rest.frames_not_flat},
+          {"worst_lift_m", rest.worst_lift_m},
+          {"feet_apart_m", {{"min", rest.min_feet_apart_m}, {"max", rest.max_feet_apart_m}}}};
+}
+
+namespace {
+
 nlohmann::ordered_json quality_json(const pipeline::ActorAnimation& actor,
                                     const pipeline::ActorFigures& figures) {
   nlohmann::ordered_json json = nlohmann::ordered_json::object();
@@ -34,6 +62,13 @@ nlohmann::ordered_json quality_json(const pipeline::ActorAnimation& actor,
   json["arm_frames_beyond_joint_limits"] = {{"left", actor.hands[0].frames_beyond_limits()},
                                             {"right", actor.hands[1].frames_beyond_limits()}};
   json["outside_hull_frames"] = figures.outside_hull_frames;
+  json["uncovered_hull_frames"] = figures.uncovered_hull_frames;
+  if (figures.feet) {
+    const pipeline::ActorFigures::Feet& feet = *figures.feet;
+    json["walking"] = gait_json(feet.gait, feet.source_gait);
+    json["floor_slide"] = floor_slide_json(feet.floor_slide, actor.clip.skeleton);
+    json["rest_poses"] = rest_json(feet.rest);
+  }
   return json;
 }
 
@@ -148,6 +183,7 @@ nlohmann::ordered_json report_json(const SceneJob& job, const pipeline::RunResul
           {"fps", job.scene.fps},
           {"tries", run.tries},
           {"notes", run.notes},
+          {"warnings", run.warnings},
           {"roadmap",
            {{"note", run.plan.roadmap_note},
             {"nodes", run.plan.roadmap.nodes},

@@ -9,9 +9,18 @@
 
 #include "core/stage.h"
 #include "jobs/scene_job.h"
+#include "locomotion/naturalness.h"
 #include "pipeline/run.h"
 
 namespace eugene::jobs {
+
+// The walking figures of report.json and of `eugene locomotion --report`:
+// the output's stance knee and pelvis height against the source cycles'.
+nlohmann::ordered_json gait_json(const locomotion::GaitShape& output, const locomotion::GaitShape& source);
+// Feet sliding at floor height, the worst run named by joint and frames.
+nlohmann::ordered_json floor_slide_json(const locomotion::FloorSlide& slide, const mocap::Skeleton& skeleton);
+// The standing frames' figures (feet flat, feet apart).
+nlohmann::ordered_json rest_json(const locomotion::RestPoses& rest);
 
 // The plan: path, roadmap, stage timings [s] (the context's rows) and, when
 // timed, the trajectory per frame.

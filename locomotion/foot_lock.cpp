@@ -14,8 +14,19 @@ namespace {
 
 using core::Vec2;
 
-// Fraction of the leg's length beyond which pins are approached softly.
+// Fraction of the leg's length beyond which pins are approached softly,
+// unless the captured leg itself is straighter there: a walk's stance knee
+// bends by 5° or less, which a fixed 0.97 (28° of knee bend) turned into a
+// crouch, the pelvis lowered to match.
 constexpr double kSoftReach = 0.97;
+// The straightest a leg is taken to by locking, as a fraction of its length.
+constexpr double kFullReach = 0.9995;
+
+// The soft reach [m] of a leg of length `reach` whose captured ankle is
+// `captured` [m] from the hip.
+double soft_reach(double reach, double captured) {
+  return std::clamp(captured, kSoftReach * reach, kFullReach * reach);
+}
 // [s] the longest time a foot may leave the floor inside one contact.
 constexpr double kMaxGap = 0.1;
 // Of the DESIGN §5 contact speed: the fastest a heel still within the
@@ -204,11 +215,51 @@ struct FootPlanner {
     Pins pins;
     if (direction.squaredNorm() > 1e-12) pins.direction = direction.normalized();
     const core::Vec2 flat_along = flat_foot(pins.direction).head<2>();
-    const core::Vec2 heel_pin =
-        heel_frames > 0 ? core::Vec2(heel_sum / heel_frames) : core::Vec2(toe_sum / toe_frames - flat_along);
+    const core::Vec2 heel_pin = heel_frames > 0
+                                    ? within_reach_of_hips(heel_sum / heel_frames, begin, end, heel)
+                                    : core::Vec2(toe_sum / toe_frames - flat_along);
     pins.heel = core::Vec3(heel_pin.x(), heel_pin.y(), ankle_floor);
     pins.toe = core::Vec3(heel_pin.x() + flat_along.x(), heel_pin.y() + flat_along.y(), toe_floor);
     return pins;
+  }
+
+  // The heel pin nearest `mean` that every heel frame with the foot ahead of
+  // the hip reaches within its soft reach, when there is one (alternating
+  // projections onto the frames' discs on the floor); `mean` otherwise. A
+  // pin at the mean lies a few centimetres from the captured heel at the
+  // contact's ends, where a straight leg cannot reach it without the pelvis
+  // coming down; behind the hip the heel peels off instead.
+  core::Vec2 within_reach_of_hips(const core::Vec2& mean, int begin, int end,
+                                  const std::vector<unsigned char>& heel) const {
+    struct Disc {
+      core::Vec2 centre;
+      double radius;
+    };
+    std::vector<Disc> discs;
+    for (int f = begin; f < end; ++f) {
+      if (!heel[f]) continue;
+      const WorldPose& world = blended[f];
+      const core::Vec3& hip = world.positions[leg.hip];
+      if ((ankle(f) - hip).dot(pelvis_forward(world, roles)) < 0.0) continue;
+      const double reach =
+          (world.positions[leg.knee] - hip).norm() + (ankle(f) - world.positions[leg.knee]).norm();
+      const double soft = soft_reach(reach, (ankle(f) - hip).norm()) - kLoweringMargin;
+      const double drop = hip.z() - ankle_floor;
+      if (soft <= drop) return mean;
+      discs.push_back({hip.head<2>(), std::sqrt(soft * soft - drop * drop)});
+    }
+    core::Vec2 pin = mean;
+    for (int round = 0; round < 32; ++round) {
+      bool inside = true;
+      for (const Disc& disc : discs) {
+        const core::Vec2 offset = pin - disc.centre;
+        if (offset.norm() <= disc.radius) continue;
+        inside = false;
+        pin = disc.centre + offset * (disc.radius / offset.norm());
+      }
+      if (inside) return pin;
+    }
+    return mean;
   }
 
   void plan_contact(int begin, int end, const std::vector<unsigned char>& heel,
@@ -221,7 +272,7 @@ struct FootPlanner {
       const core::Vec3& hip = world.positions[leg.hip];
       const core::Vec3& knee = world.positions[leg.knee];
       const double reach = (knee - hip).norm() + (ankle(f) - knee).norm();
-      const double soft = kSoftReach * reach;
+      const double soft = soft_reach(reach, (ankle(f) - hip).norm());
       const core::Vec3 foot_vector = foot(f);
       // What the contact asks of the pelvis's height before any peel: the
       // heel on its pin on heel frames, the toe on its pin with the captured
@@ -432,7 +483,7 @@ void FootLocker::lock_leg(const mocap::LegRoles& leg, const FootTarget& planned,
   stats.max_correction = std::max(stats.max_correction, (planned.ankle - ankle).head<2>().norm());
 
   const double reach = (knee - hip).norm() + (ankle - knee).norm();
-  const double soft = kSoftReach * reach;
+  const double soft = soft_reach(reach, (ankle - hip).norm());
   const core::Vec3 forward = pelvis_forward(world, roles_);
   core::Vec3 target = planned.ankle;
   // Soft reach: near full extension a target behind the hip is drawn in

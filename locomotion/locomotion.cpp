@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "locomotion/blend.h"
 
@@ -28,10 +30,29 @@ struct WeightTrack {
 struct QueryTrack {
   WeightTrack weights;
   int outside = 0, clamped = 0;
+  int uncovered = 0;
+  Interval uncovered_speed{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  double uncovered_max_abs_omega = 0.0;
 };
 
+// [m/s²] slower changes of speed are a walk held at that speed, not a ramp.
+constexpr double kRampAcceleration = 0.05;
+
+// Whether frame f, outside the hull, is one the controller covers by design:
+// standing, or a start or stop ramp below the slowest cycle.
+bool covered_by_design(const Trajectory& trajectory, int f, double slowest, double rest_speed) {
+  const TrajectorySample& s = trajectory.samples[f];
+  if (s.v >= slowest) return false;
+  if (s.v < rest_speed) return true;
+  const int last = trajectory.frame_count() - 1;
+  const int a = std::max(0, f - 1), b = std::min(last, f + 1);
+  if (b == a) return false;
+  const double acceleration = (trajectory.samples[b].v - trajectory.samples[a].v) * trajectory.fps / (b - a);
+  return std::abs(acceleration) >= kRampAcceleration;
+}
+
 core::Result<QueryTrack> query_weights(const Trajectory& trajectory, const MotionLibrary& library,
-                                       double smoothing_s) {
+                                       double smoothing_s, double rest_speed) {
   const int frames = trajectory.frame_count();
   const int cycles = static_cast<int>(library.cycles().size());
   QueryTrack track;
@@ -43,6 +64,12 @@ core::Result<QueryTrack> query_weights(const Trajectory& trajectory, const Motio
     for (int i = 0; i < 3; ++i) raw[f][i] = {q->ids[i], q->weights[i]};
     track.outside += q->inside ? 0 : 1;
     track.clamped += q->play_rate_clamped ? 1 : 0;
+    if (!q->inside && !covered_by_design(trajectory, f, library.hull().speed_range().lo, rest_speed)) {
+      ++track.uncovered;
+      track.uncovered_speed.lo = std::min(track.uncovered_speed.lo, s.v);
+      track.uncovered_speed.hi = std::max(track.uncovered_speed.hi, s.v);
+      track.uncovered_max_abs_omega = std::max(track.uncovered_max_abs_omega, std::abs(s.omega));
+    }
   }
   // Zero-phase Gaussian low-pass over time, renormalised at the ends.
   const double sigma = smoothing_s * trajectory.fps;
@@ -91,6 +118,19 @@ core::Quat nlerp(const core::Quat& a, const core::Quat& b, double t) {
 
 }  // namespace
 
+std::string hull_coverage_warning(const LocomotionReport& report) {
+  if (report.frames == 0 || report.uncovered_frames <= kUncoveredShareWarning * report.frames) return {};
+  char text[320];
+  std::snprintf(
+      text, sizeof text,
+      "%d of %d frames (%.0f %%) ask for speeds the motion library does not cover: v %.2f..%.2f m/s, "
+      "|omega| up to %.2f rad/s asked; the library covers v %.2f..%.2f m/s, |omega| up to %.2f rad/s",
+      report.uncovered_frames, report.frames, 100.0 * report.uncovered_frames / report.frames,
+      report.uncovered_speed.lo, report.uncovered_speed.hi, report.uncovered_max_abs_omega,
+      report.library_speed.lo, report.library_speed.hi, report.library_max_abs_omega);
+  return text;
+}
+
 core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, const MotionLibrary& library,
                                                   const LocomotionSettings& settings) {
   if (std::string reason = validate(trajectory, settings.max_speed, settings.max_turn_rate);
@@ -101,7 +141,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     return core::fail(core::ErrorCode::kBadInput,
                       "locomotion settings: rest_speed must be > 0, weight_smoothing >= 0");
   }
-  auto queried = query_weights(trajectory, library, settings.weight_smoothing);
+  auto queried = query_weights(trajectory, library, settings.weight_smoothing, settings.rest_speed);
   if (!queried) return std::unexpected(queried.error());
   const WeightTrack& weights = queried->weights;
 
@@ -116,6 +156,12 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
   report.frames = frames;
   report.outside_hull_frames = queried->outside;
   report.play_rate_clamped_frames = queried->clamped;
+  report.uncovered_frames = queried->uncovered;
+  if (queried->uncovered > 0) report.uncovered_speed = queried->uncovered_speed;
+  report.uncovered_max_abs_omega = queried->uncovered_max_abs_omega;
+  report.library_speed = library.hull().speed_range();
+  for (const core::Vec2& vertex : library.hull().vertices())
+    report.library_max_abs_omega = std::max(report.library_max_abs_omega, std::abs(vertex.y()));
   result.clip.name = "locomotion";
   result.clip.skeleton = skeleton;
   result.clip.fps = trajectory.fps;

@@ -31,6 +31,7 @@
 // the blend has low and slow by DESIGN §5 (both frames of each such pair),
 // so the skate figure measures joints that locking holds.
 
+#include <string>
 #include <vector>
 
 #include "core/error.h"
@@ -38,6 +39,7 @@
 #include "locomotion/motion_library.h"
 #include "locomotion/quality.h"
 #include "locomotion/trajectory.h"
+#include "locomotion/velocity_hull.h"
 #include "mocap/skeleton.h"
 
 namespace eugene::locomotion {
@@ -65,9 +67,17 @@ struct LocomotionSettings {
 
 struct LocomotionReport {
   int frames = 0;
-  int outside_hull_frames = 0;       // (v, ω) outside the velocity-space hull, projected onto it
-  int play_rate_clamped_frames = 0;  // of those, the speed was beyond what the play-rate bounds cover
-  double min_play_rate = 1.0;        // cadence relative to the blended cycle's, walking frames only
+  int outside_hull_frames = 0;  // (v, ω) outside the velocity-space hull, projected onto it
+  // Of those, the frames the library does not cover: all but the speed
+  // ramps below its slowest cycle (starting and stopping, where shortened
+  // steps cover them by design), with the (v, |ω|) asked on them.
+  int uncovered_frames = 0;
+  Interval uncovered_speed;              // [m/s] smallest and largest v asked on them
+  double uncovered_max_abs_omega = 0.0;  // [rad/s]
+  Interval library_speed;                // [m/s] the hull's speed range
+  double library_max_abs_omega = 0.0;    // [rad/s] the hull's largest |ω|
+  int play_rate_clamped_frames = 0;      // of those, the speed was beyond what the play-rate bounds cover
+  double min_play_rate = 1.0;            // cadence relative to the blended cycle's, walking frames only
   double max_play_rate = 1.0;
   int rest_frames = 0;  // frames standing still (both feet planted, phase held)
   FootLockStats foot_lock;
@@ -76,6 +86,15 @@ struct LocomotionReport {
   int max_joint_step_frame = -1;  // the later frame
   int max_joint_step_joint = -1;
 };
+
+// Share of a trajectory's frames beyond which a library is said not to
+// cover it.
+constexpr double kUncoveredShareWarning = 0.10;
+
+// The warning for a report whose uncovered frames exceed
+// kUncoveredShareWarning: the speeds asked and the library's range in one
+// line; empty when the library covers the trajectory.
+std::string hull_coverage_warning(const LocomotionReport& report);
 
 struct LocomotionResult {
   mocap::Clip clip;  // on the library skeleton, at the trajectory's fps, metres, Z up

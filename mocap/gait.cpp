@@ -147,6 +147,14 @@ std::string cycle_issue(const GaitAnalysis& gait, const GaitCycle& cycle, int ri
   if (longest / fps > settings.max_double_support)
     return format("pause: both feet planted %.2f s", longest / fps);
   const double at_start = speed_around(gait, a, b - a, fps), at_end = speed_around(gait, b, b - a, fps);
+  // The planner steers forward walking only; a ratio of speeds not both
+  // forward means nothing.
+  if (at_start <= 0.0 || at_end <= 0.0) {
+    char text[128];
+    std::snprintf(text, sizeof text, "does not walk forward (%.2f m/s at its start, %.2f at its end)",
+                  at_start, at_end);
+    return text;
+  }
   const double ratio = std::min(at_start, at_end) / std::max({at_start, at_end, 1e-9});
   if (ratio < settings.min_end_speed_ratio) {
     return format(at_end > at_start ? "starts slow (%.0f %% of the end speed)"

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "kinematics/arm_skeleton.h"
 #include "locomotion/motion_library.h"
+#include "locomotion/naturalness.h"
 #include "locomotion/trajectory.h"
 #include "locomotion/velocity_hull.h"
 #include "mocap/roles.h"
@@ -42,11 +43,18 @@ struct ActorFigures {
     locomotion::FootSkate skate;         // on the joints foot locking pinned
     locomotion::FootSkate design_skate;  // on the DESIGN §5 contacts before locking
     double contact_height_error = 0.0;   // [m]
+    // The walk as an animator sees it (locomotion/naturalness.h): knee and
+    // pelvis while walking, against the library's own cycles at the walk's
+    // median speed; feet sliding at floor height; the standing frames.
+    locomotion::GaitShape gait, source_gait;
+    locomotion::FloorSlide floor_slide;
+    locomotion::RestPoses rest;
   };
   std::optional<Feet> feet;
   locomotion::PathError path;
   locomotion::Continuity continuity;
   int outside_hull_frames = 0;
+  int uncovered_hull_frames = 0;  // of those, beyond the start and stop ramps (LocomotionReport)
 };
 
 class Actor {

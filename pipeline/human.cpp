@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "locomotion/locomotion.h"
+#include "locomotion/naturalness.h"
 #include "locomotion/quality.h"
 
 namespace eugene::pipeline {
@@ -74,8 +75,13 @@ ActorFigures HumanActor::figures(const ActorAnimation& animation,
       locomotion::contact_height(animation.clip, roles, planted, library_->ankle_rest_height(),
                                  library_->toe_rest_height())
           .max_abs_error_m;
+  feet.gait = locomotion::gait_shape(animation.clip, roles, trajectory);
+  feet.source_gait = locomotion::source_gait_shape(*library_, locomotion::median_walking_speed(trajectory));
+  feet.floor_slide = locomotion::floor_slide(animation.clip, roles);
+  feet.rest = locomotion::rest_poses(animation.clip, roles, trajectory);
   figures.feet = feet;
   figures.outside_hull_frames = walked.report.outside_hull_frames;
+  figures.uncovered_hull_frames = walked.report.uncovered_frames;
   return figures;
 }
 

@@ -1,5 +1,7 @@
 #include "pipeline/run.h"
 
+#include "locomotion/locomotion.h"
+
 namespace eugene::pipeline {
 
 core::Result<RunResult> run(const scenes::Scene& scene, const Cast& cast,
@@ -38,6 +40,13 @@ core::Result<RunResult> run(const scenes::Scene& scene, const Cast& cast,
     auto animation = animate(result.timed, scene, cast, context);
     if (!animation) return std::unexpected(animation.error());
     result.animation = std::move(*animation);
+    result.warnings.clear();
+    for (std::size_t a = 0; a < result.animation.actors.size(); ++a) {
+      const auto& walked = result.animation.actors[a].locomotion;
+      if (!walked) continue;
+      if (std::string warning = locomotion::hull_coverage_warning(walked->report); !warning.empty())
+        result.warnings.push_back(scene.actors[a].name + ": " + warning);
+    }
 
     say("tune", "residual collisions");
     {

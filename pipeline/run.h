@@ -26,7 +26,10 @@ struct RunResult {
   std::string reason;
   int tries = 0;
   std::vector<std::string> notes;  // one line per try: what happened
-  planning::PlanOutcome plan;      // of the last try
+  // What a user should know of the last try's animation though it succeeded,
+  // one line each naming the actor.
+  std::vector<std::string> warnings;
+  planning::PlanOutcome plan;  // of the last try
   planning::TimedPath timed;
   Animation animation;
   TuningReport tuning;

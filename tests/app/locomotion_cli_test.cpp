@@ -55,6 +55,35 @@ TEST(LocomotionCli, FollowsAPathSpecAndWritesTheClipAndItsFigures) {
   EXPECT_LE(figures["foot_skate_design_contacts_mm_per_frame"]["max"].get<double>(), 5.0);
   EXPECT_LE(figures["path_error_cm"]["rms"].get<double>(), 2.0);
   EXPECT_GE(figures["play_rate"]["min"].get<double>(), 0.75 - 1e-9);
+  // The walking figures, the output against the library's own cycles.
+  const auto& walking = figures["walking"];
+  EXPECT_GT(walking["frames"].get<int>(), 0);
+  EXPECT_GE(walking["stance_knee_flexion_min_deg"]["output"].get<double>(), 0.0);
+  EXPECT_LE(walking["stance_knee_flexion_min_deg"]["output"].get<double>(),
+            walking["stance_knee_flexion_min_deg"]["source"].get<double>() + 22.0);
+  EXPECT_NEAR(walking["pelvis_height_median_m"]["output"].get<double>(),
+              walking["pelvis_height_median_m"]["source"].get<double>(), 0.026);
+  EXPECT_GT(figures["floor_slide"]["runs"].get<int>(), 0);
+  EXPECT_GT(figures["rest_poses"]["frames"].get<int>(), 0);
+  EXPECT_TRUE(figures["warnings"].empty());
+}
+
+TEST(LocomotionCli, WarnsOnStderrAndInTheReportWhenTheLibraryDoesNotCoverThePath) {
+  const fs::path dir = testing::temp_dir("locomotion_cli_uncovered");
+  // The project's library walks 0.6..1.5 m/s.
+  const fs::path spec = write_spec(dir, "speed 2.2\nstraight 12\n");
+  const fs::path clip = dir / "walk.bvh", report = dir / "walk.json";
+  const Outcome run = eugene("locomotion --library " + library() + " --path " + quoted(spec) + " -o " +
+                                 quoted(clip) + " --report " + quoted(report) + " --quiet",
+                             "uncovered");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("eugene locomotion: warning: "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("v 2.20..2.20 m/s"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("the library covers v "), std::string::npos) << run.err;
+  const auto figures = nlohmann::json::parse(testing::slurp(report));
+  ASSERT_EQ(figures["warnings"].size(), 1u);
+  EXPECT_EQ(run.err, "eugene locomotion: warning: " + figures["warnings"][0].get<std::string>() + "\n");
+  EXPECT_GT(figures["uncovered_hull_frames"].get<int>(), 0.9 * figures["frames"].get<int>());
 }
 
 TEST(LocomotionCli, ABadPathSpecNamesItsLineAndLeavesNoOutput) {

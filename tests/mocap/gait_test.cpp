@@ -245,6 +245,24 @@ TEST(Gait, StopIsFlagged) {
   }
 }
 
+TEST(Gait, WalkingBackwardIsSaidSoNotAsAPercentage) {
+  Walker walker;
+  walker.duration = 8.0;
+  walker.root = arc(-1.0, 0.0);  // facing +X, going toward -X
+  add_periodic_steps(walker, 0.3, 1.0, 0.6, 8);
+  const auto gait = analyse_gait(make_clip(walker), walker_roles());
+  ASSERT_TRUE(gait) << gait.error().what();
+  ASSERT_FALSE(gait->cycles.empty());
+  for (const GaitCycle& cycle : gait->cycles) {
+    EXPECT_FALSE(cycle.steady);
+    EXPECT_EQ(cycle.issue.find('%'), std::string::npos) << cycle.issue;
+  }
+  int said = 0;
+  for (const GaitCycle& cycle : gait->cycles)
+    said += cycle.issue.find("does not walk forward") != std::string::npos;
+  EXPECT_GT(said, 0);
+}
+
 // A pause longer than a cycle, and a shorter one caught by the double-support limit.
 class PausedWalk : public ::testing::TestWithParam<double> {};
 
