@@ -72,6 +72,8 @@ Girth girth(Segment segment) {
   return {0.015, 0.012, 1.0};
 }
 
+// [m] the thinnest a foot is made for a joint captured at the floor's level.
+constexpr double kThinnestFoot = 0.004;
 constexpr int kAround = 12;          // vertices per ring
 constexpr int kCapRings = 3;         // rings in each rounded end
 constexpr int kMiddleRings = 2;      // rings between the rounded ends
@@ -175,6 +177,7 @@ class Builder {
       : skeleton_(skeleton), pelvis_(pelvis), stature_(stature), lateral_(lateral), mesh_(mesh) {}
 
   void set_blend_widths(std::vector<double> widths) { blend_ = std::move(widths); }
+  void set_radius_caps(std::vector<double> caps) { caps_ = std::move(caps); }
 
   // Adds the tube of one bone; `blend_end` says whether the end joint carries
   // further tubes (a leaf joint's tube follows its own bone only).
@@ -182,7 +185,8 @@ class Builder {
     const double length = (bone.end - bone.start).norm();
     const Vec3 axis = (bone.end - bone.start) / length;
     const Girth g = girth(bone.segment);
-    const double ra = g.start * stature_, rb = g.end * stature_;
+    const double ra = std::min(g.start * stature_, caps_[bone.joint]);
+    const double rb = std::min(g.end * stature_, caps_[bone.end_joint >= 0 ? bone.end_joint : bone.joint]);
     // Rounded ends reach past joints so neighbouring tubes overlap there; an
     // End Site is the body's surface (head top, finger tip), so the tube stops.
     const double extend_start = std::min(ra, 0.5 * length);
@@ -281,6 +285,7 @@ class Builder {
   double stature_;
   Vec3 lateral_;
   BodyMesh& mesh_;
+  std::vector<double> caps_;  // [m] per joint, the thickest a tube may be there
   std::vector<double> blend_;
 };
 
@@ -313,7 +318,8 @@ bool stands(const std::vector<Transform>& world, const mocap::JointRoles& roles)
 }  // namespace
 
 core::Result<BodyMesh> fit_body_mesh(const mocap::Skeleton& skeleton, const mocap::JointRoles& roles,
-                                     const std::vector<Transform>& bind_pose) {
+                                     const std::vector<Transform>& bind_pose,
+                                     const std::vector<double>& floor_heights) {
   if (const std::string reason = skeleton.validate(); !reason.empty())
     return core::fail(core::ErrorCode::kBadInput, "cannot fit a body: " + reason);
   const int pelvis = roles.pelvis;
@@ -398,6 +404,10 @@ core::Result<BodyMesh> fit_body_mesh(const mocap::Skeleton& skeleton, const moca
   const Vec3 lateral = (position[roles.left_leg.hip] - position[roles.right_leg.hip]).normalized();
   Builder builder(skeleton, pelvis, stature, lateral, mesh);
   builder.set_blend_widths(std::move(blend));
+  std::vector<double> caps(n, std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < floor_heights.size() && j < caps.size(); ++j)
+    if (floor_heights[j] > 0.0) caps[j] = std::max(floor_heights[j], kThinnestFoot);
+  builder.set_radius_caps(std::move(caps));
   for (const Bone& bone : bones) builder.add(bone, bone.end_joint >= 0 && tubes_from[bone.end_joint] > 0);
   compute_normals(mesh);
   return mesh;

@@ -60,8 +60,13 @@ struct BodyMesh {
 // the Bandai Namco files) get no tube; a head or hand without End Site gets a
 // tip of typical length. kBadInput when the skeleton is malformed, the bind
 // pose does not match it or the body is under 0.3 m.
+// `floor_heights`, per joint, is the height [m] a joint keeps above the floor
+// when planted (the ankle's and toe's; 0 or missing for no limit): the tubes
+// are no thicker than that there, so a planted sole meets the floor instead
+// of sinking into it.
 core::Result<BodyMesh> fit_body_mesh(const mocap::Skeleton& skeleton, const mocap::JointRoles& roles,
-                                     const std::vector<core::Transform>& bind_pose);
+                                     const std::vector<core::Transform>& bind_pose,
+                                     const std::vector<double>& floor_heights = {});
 // The same in the skeleton's rest pose (mocap::rest_pose).
 core::Result<BodyMesh> fit_body_mesh(const mocap::Skeleton& skeleton, const mocap::JointRoles& roles);
 

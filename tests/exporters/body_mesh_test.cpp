@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -219,6 +220,36 @@ TEST(BodyMesh, TubesMeetingAtAJointShareItsBlend) {
     EXPECT_LE(std::prev(at_joint)->second, 0.5 + 1e-9);
     EXPECT_GE(at_joint->second, 0.5 - 1e-9);
   }
+}
+
+// A foot fitted to its joints' planted heights rests on the floor: with the
+// mannequin standing in its rest pose, its lowest vertex is the floor (the
+// lowest foot joint's height, minus no more than the thickness allowed).
+TEST(BodyMesh, FeetNoThickerThanTheirJointsStandAboveTheFloor) {
+  const Fitted f = fit(testing::source_dir() / "assets" / "mannequin" / "mannequin.bvh");
+  ASSERT_FALSE(f.mesh.positions.empty());
+  const std::vector<Transform> world = f.mesh.bind_pose;
+  const mocap::LegRoles* legs[] = {&f.roles.left_leg, &f.roles.right_leg};
+  // The floor under the lowest foot joint, 12 mm below the toe: thinner than
+  // the toe tube the stature alone gives.
+  double floor = std::numeric_limits<double>::infinity();
+  for (const mocap::LegRoles* leg : legs) floor = std::min(floor, world[leg->toe].translation().z() - 0.012);
+  std::vector<double> heights(f.skeleton.joints.size(), 0.0);
+  for (const mocap::LegRoles* leg : legs) {
+    heights[leg->ankle] = world[leg->ankle].translation().z() - floor;
+    heights[leg->toe] = world[leg->toe].translation().z() - floor;
+  }
+  const auto lowest = [](const BodyMesh& mesh) {
+    double z = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : mesh.positions) z = std::min(z, p.z());
+    return z;
+  };
+  EXPECT_LT(lowest(f.mesh), floor - 0.005);  // unfitted, the toes go through it
+  auto fitted = fit_body_mesh(f.skeleton, f.roles, world, heights);
+  ASSERT_TRUE(fitted) << fitted.error().what();
+  EXPECT_GE(lowest(*fitted), floor - 1e-9);
+  EXPECT_LT(lowest(*fitted), floor + 0.002);
+  EXPECT_EQ(fitted->positions.size(), f.mesh.positions.size());
 }
 
 TEST(BodyMesh, RefusesASkeletonWithoutHeight) {
