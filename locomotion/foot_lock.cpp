@@ -39,6 +39,10 @@ constexpr double kCatchUp = 3.0;
 // reach a gradually rolling heel may go, where the soft reach draws it in
 // by a millimetre at most.
 constexpr double kRollingSlack = 0.3;
+// [m] the least a swinging foot clears the floor by at mid-swing, and of the
+// swing's travel, the least for short steps.
+constexpr double kSwingClearance = 0.03;
+constexpr double kSwingClearanceShare = 0.25;
 // [m] the most the pelvis comes down for the legs to reach their pins.
 constexpr double kMaxLowering = 0.04;
 // [m] a lowering aims this much within the soft reach: the second plan's
@@ -348,6 +352,20 @@ struct FootPlanner {
     }
   }
 
+  // [m] how much the ankle must rise at fraction `u` of a swing from the pin
+  // `from` to the pin `to` for the heel and the toe to clear the floor: a
+  // step that travels leaves the floor, even a short one near a stop, where
+  // the standing blend would otherwise drag the foot along it.
+  double swing_lift(const FootTarget& target, int f, double u, const core::Vec3& from,
+                    const core::Vec3& to) const {
+    const double travel = (to - from).head<2>().norm();
+    const double clearance =
+        std::min(kSwingClearance, kSwingClearanceShare * travel) * std::sin(core::kPi * u);
+    double lift = ankle_floor + clearance - target.ankle.z();
+    if (has_toe()) lift = std::max(lift, toe_floor + clearance - (target.ankle + target.turn * foot(f)).z());
+    return std::max(0.0, lift);
+  }
+
   // Between pinned frames the correction of the ankle and the turn of the
   // foot go smoothly from one pinned frame's to the next's; before the first
   // and after the last they hold.
@@ -377,6 +395,10 @@ struct FootPlanner {
         }
         targets[f].ankle = ankle(f) + shift;
         targets[f].turn = turn;
+        if (before >= 0 && after >= 0) {
+          const double u = static_cast<double>(f - before) / (after - before);
+          targets[f].ankle.z() += swing_lift(targets[f], f, u, targets[before].ankle, targets[after].ankle);
+        }
       }
       begin = end;
     }

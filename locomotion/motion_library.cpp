@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "locomotion/standing_pose.h"
 #include "mocap/bvh.h"
 
 namespace eugene::locomotion {
@@ -367,16 +368,6 @@ core::Result<MotionLibrary> MotionLibrary::build(const std::vector<mocap::Clip>&
   if (!space) return refuse(space.error().message);
   library.space_ = std::move(*space);
 
-  // Standing pose: a double-support sample of the slowest cycle.
-  const auto slowest =
-      std::min_element(library.cycles_.begin(), library.cycles_.end(),
-                       [](const LibraryCycle& a, const LibraryCycle& b) { return a.v < b.v; });
-  const int k = double_support_sample(*slowest);
-  library.standing_rotations_.assign(slowest->rotations.begin() + k * joints,
-                                     slowest->rotations.begin() + (k + 1) * joints);
-  library.standing_pelvis_ = core::Vec3(0.0, 0.0, slowest->pelvis_offset[k].z());
-  library.standing_contacts_ = slowest->contacts[k];
-
   for (int j = library.skeleton_.joints[library.roles_.pelvis].parent; j >= 0;
        j = library.skeleton_.joints[j].parent) {
     library.ancestors_.insert(library.ancestors_.begin(), j);
@@ -387,6 +378,29 @@ core::Result<MotionLibrary> MotionLibrary::build(const std::vector<mocap::Clip>&
   }
   library.ankle_rest_height_ = ankle_rest / rest_count;
   library.toe_rest_height_ = toe_rest / rest_count;
+
+  // Standing pose: the upper body of a double-support sample of the slowest
+  // cycle, both feet flat under the hips.
+  const auto slowest =
+      std::min_element(library.cycles_.begin(), library.cycles_.end(),
+                       [](const LibraryCycle& a, const LibraryCycle& b) { return a.v < b.v; });
+  const int k = double_support_sample(*slowest);
+  StandingPoseInput input;
+  input.rotations.assign(slowest->rotations.begin() + k * joints,
+                         slowest->rotations.begin() + (k + 1) * joints);
+  input.translations = slowest->translations;
+  input.pelvis_height = slowest->pelvis_offset[k].z();
+  input.ancestors = library.ancestors_;
+  input.ancestor_translations = library.ancestor_translations_;
+  input.ancestor_rotations = library.ancestor_rotations_;
+  input.ankle_height = library.ankle_rest_height_;
+  input.toe_height = library.toe_rest_height_;
+  const StandingPose standing = make_standing_pose(library.skeleton_, library.roles_, input);
+  library.standing_rotations_ = standing.rotations;
+  library.standing_pelvis_ = core::Vec3(0.0, 0.0, standing.pelvis_height);
+  library.standing_contacts_ = kLeftHeel | kRightHeel;
+  if (library.roles_.left_leg.toe >= 0) library.standing_contacts_ |= kLeftToe;
+  if (library.roles_.right_leg.toe >= 0) library.standing_contacts_ |= kRightToe;
   return library;
 }
 

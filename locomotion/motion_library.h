@@ -110,12 +110,12 @@ class MotionLibrary {
   // A one-paragraph account of clip_uses().
   std::string summary() const;
 
-  // The standing pose, in the cycle layout: a double-support sample of the
-  // slowest cycle, sway and surge removed.
+  // The standing pose, in the cycle layout (locomotion/standing_pose.h): the
+  // upper body of a double-support sample of the slowest cycle, both feet
+  // flat under the hips, sway and surge removed.
   const std::vector<core::Quat>& standing_rotations() const { return standing_rotations_; }
   const core::Vec3& standing_pelvis_offset() const { return standing_pelvis_; }
-  // ContactBit mask of that sample: which heels and toes are down in it (in
-  // double support the trailing heel is already up).
+  // ContactBit mask of the joints down in it: both heels and both toes.
   unsigned char standing_contacts() const { return standing_contacts_; }
 
   // Joints from the root down to the pelvis's parent, root first, with their

@@ -253,6 +253,25 @@ TEST_P(Figures, MeetTheDesignQualityFigures) {
   // short of straight, the pelvis up to 3.3 cm low), held at today's level.
   EXPECT_LE(gait.min_stance_knee_deg, source_gait.min_stance_knee_deg + kStanceKneeMarginDeg);
   EXPECT_NEAR(gait.median_pelvis_height_m, source_gait.median_pelvis_height_m, kPelvisMarginM);
+  // Standing, a person stands: both feet flat, side by side.
+  const RestPoses rest = rest_poses(clip, library.roles(), trajectory);
+  const FloorSlide slide = floor_slide(clip, library.roles());
+  std::printf(
+      "%-10s rest %d frames, %d not flat, lift %.1f mm, feet %.3f..%.3f m; floor slide worst %.1f cm (%d "
+      "over 3 cm)\n",
+      scenario.name, rest.frames, rest.frames_not_flat, 1000 * rest.worst_lift_m, rest.min_feet_apart_m,
+      rest.max_feet_apart_m, slide.worst_cm, slide.runs_over_limit);
+  if (rest.frames > 0) {
+    EXPECT_EQ(rest.frames_not_flat, 0);
+    EXPECT_GE(rest.min_feet_apart_m, 0.15);
+    EXPECT_LE(rest.max_feet_apart_m, 0.35);
+  }
+  // No foot drags along the floor, stepping or stopping; on the Bandai Namco
+  // library one heel still slides into the first contact of a walk begun at
+  // speed (straight12, scurve: 9.5 cm over frames 12-27), held there.
+  EXPECT_LE(slide.runs_over_limit, which == Library::kBandai ? 1 : 0);
+  EXPECT_LE(slide.worst_cm, which == Library::kBandai ? 10.0 : 3.0)
+      << "worst " << slide.worst_cm << " cm, frames " << slide.worst_first << ".." << slide.worst_last;
   // Every test path asks for what both libraries cover.
   EXPECT_TRUE(hull_coverage_warning(r).empty()) << hull_coverage_warning(r);
   // DESIGN §5 targets. Skate is measured twice: on the joints while pinned
