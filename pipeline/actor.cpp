@@ -19,7 +19,7 @@ core::Result<std::unique_ptr<Actor>> make_actor(const scenes::Actor& actor, doub
         library = std::make_shared<const locomotion::MotionLibrary>(std::move(*built));
         libraries.emplace_back(folder, library);
       }
-      auto human = HumanActor::make(std::move(library), fps);
+      auto human = HumanActor::make(std::move(library), fps, actor.gait_phase);
       if (!human) return std::unexpected(human.error());
       return std::unique_ptr<Actor>(std::move(*human));
     }

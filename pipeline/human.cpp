@@ -9,15 +9,17 @@
 namespace eugene::pipeline {
 
 HumanActor::HumanActor(std::shared_ptr<const locomotion::MotionLibrary> library, ActorPlanning planning,
-                       kinematics::SkeletonArm left, kinematics::SkeletonArm right, BodyModel body)
+                       kinematics::SkeletonArm left, kinematics::SkeletonArm right, BodyModel body,
+                       double gait_phase)
     : library_(std::move(library)),
+      gait_phase_(gait_phase),
       planning_(std::move(planning)),
       left_arm_(std::move(left)),
       right_arm_(std::move(right)),
       body_(std::move(body)) {}
 
 core::Result<std::unique_ptr<HumanActor>> HumanActor::make(
-    std::shared_ptr<const locomotion::MotionLibrary> library, double fps) {
+    std::shared_ptr<const locomotion::MotionLibrary> library, double fps, double gait_phase) {
   // Measured on the controller's own standing pose, which every library
   // has, rather than the file's rest pose, which need not be a person standing.
   locomotion::Trajectory still;
@@ -41,12 +43,15 @@ core::Result<std::unique_ptr<HumanActor>> HumanActor::make(
   }
   auto body = BodyModel::fit(library->skeleton(), library->roles());
   if (!body) return std::unexpected(body.error());
-  return std::unique_ptr<HumanActor>(new HumanActor(
-      std::move(library), std::move(planning), std::move(arms[0]), std::move(arms[1]), std::move(*body)));
+  return std::unique_ptr<HumanActor>(new HumanActor(std::move(library), std::move(planning),
+                                                    std::move(arms[0]), std::move(arms[1]), std::move(*body),
+                                                    gait_phase));
 }
 
 core::Result<ActorAnimation> HumanActor::animate(const locomotion::Trajectory& trajectory) const {
-  auto walked = locomotion::animate_locomotion(trajectory, *library_);
+  locomotion::LocomotionSettings settings;
+  settings.start_phase = gait_phase_;
+  auto walked = locomotion::animate_locomotion(trajectory, *library_, settings);
   if (!walked) return std::unexpected(walked.error());
   ActorAnimation animation;
   animation.clip = walked->clip;

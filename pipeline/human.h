@@ -13,9 +13,10 @@ namespace eugene::pipeline {
 
 class HumanActor : public Actor {
  public:
-  // Reach, arms and body measured on the library's standing pose.
+  // Reach, arms and body measured on the library's standing pose; walks
+  // starting at `gait_phase` [0, 1) of its cycle.
   static core::Result<std::unique_ptr<HumanActor>> make(
-      std::shared_ptr<const locomotion::MotionLibrary> library, double fps);
+      std::shared_ptr<const locomotion::MotionLibrary> library, double fps, double gait_phase = 0.0);
 
   const ActorPlanning& planning() const override { return planning_; }
   core::Result<ActorAnimation> animate(const locomotion::Trajectory& trajectory) const override;
@@ -27,8 +28,9 @@ class HumanActor : public Actor {
 
  private:
   HumanActor(std::shared_ptr<const locomotion::MotionLibrary> library, ActorPlanning planning,
-             kinematics::SkeletonArm left, kinematics::SkeletonArm right, BodyModel body);
+             kinematics::SkeletonArm left, kinematics::SkeletonArm right, BodyModel body, double gait_phase);
   std::shared_ptr<const locomotion::MotionLibrary> library_;
+  double gait_phase_;
   ActorPlanning planning_;
   kinematics::SkeletonArm left_arm_, right_arm_;
   BodyModel body_;

@@ -29,12 +29,26 @@ struct ActorLimits {
 
 enum class ActorKind { kHuman };
 
+// The k-th actor's default gait phase [0, 1): the base-2 van der Corput
+// sequence, each next phase halfway between those already taken.
+inline double default_gait_phase(int k) {
+  double phase = 0.0, bit = 0.5;
+  for (; k > 0; k >>= 1, bit *= 0.5)
+    if (k & 1) phase += bit;
+  return phase;
+}
+
 struct Actor {
   std::string name;
   ActorKind kind = ActorKind::kHuman;
   std::filesystem::path motion_library;  // folder of BVH clips (absolute after loading)
   double radius = 0.3;                   // [m] bounding cylinder of the reduced model
   double height = 1.8;                   // [m]
+  // [0, 1) where in its gait cycle the actor starts walking (0: left heel
+  // strike); a scene file that does not say gives its actors 0, 0.5, 0.25,
+  // 0.75, 0.125, ... in order (default_gait_phase), so people walking
+  // together do not step in unison.
+  double gait_phase = 0.0;
   ActorLimits limits;
   PlanarPose start, goal;
   int line = 0;  // where the actor is declared in the scene file, for later errors

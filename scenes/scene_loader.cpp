@@ -264,6 +264,7 @@ Result<Scene> read_scene(Loader& loader, const YAML::Node& root, const fs::path&
   for (std::size_t i = 0; i < actors.size(); ++i) {
     auto actor = read_actor(loader, actors[i], "actors[" + std::to_string(i) + "]");
     if (!actor) return std::unexpected(actor.error());
+    if (!actors[i]["gait_phase"]) actor->gait_phase = default_gait_phase(static_cast<int>(i));
     for (const Actor& other : scene.actors) {
       if (other.name == actor->name) {
         return key_error(loader.context, actors[i], "actors[" + std::to_string(i) + "].name",

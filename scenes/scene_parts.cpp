@@ -251,6 +251,11 @@ Result<Actor> read_actor(Loader& loader, const YAML::Node& node, const std::stri
   if (!height) return std::unexpected(height.error());
   actor.radius = *radius;
   actor.height = *height;
+  if (fields->has("gait_phase")) {
+    auto phase = fields->number("gait_phase", kGaitPhase);
+    if (!phase) return std::unexpected(phase.error());
+    actor.gait_phase = *phase - std::floor(*phase);
+  }
   if (fields->has("limits")) {
     auto limits = fields->map("limits");
     if (!limits) return std::unexpected(limits.error());

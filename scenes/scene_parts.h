@@ -26,6 +26,7 @@ inline constexpr Range kMeshScale{1e-9, 1e6, ""};
 inline constexpr Range kFps{1.0, 240.0, " frames/s"};
 inline constexpr Range kActorRadius{0.05, 5.0, " m"};
 inline constexpr Range kActorHeight{0.3, 5.0, " m"};
+inline constexpr Range kGaitPhase{0.0, 1.0, " of a gait cycle"};
 inline constexpr Range kSpeed{0.05, 10.0, " m/s"};
 inline constexpr Range kAcceleration{0.05, 50.0, " m/s^2"};
 inline constexpr Range kTurnRate{1.0, 3600.0, " deg/s"};

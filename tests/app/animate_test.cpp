@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "mocap/bvh.h"
+#include "mocap/roles.h"
 #include "tests/planning/planning_scene_yaml.h"
 #include "tests/support/gltf_json.h"
 #include "tests/support/run_eugene.h"
@@ -86,6 +88,30 @@ TEST(Animate, MariachiWritesEveryOutputAndTheGlbPassesTheKhronosValidator) {
   for (const char* file : {"scene.glb", "eugenio.bvh", "object.json", "top.png"}) {
     EXPECT_EQ(slurp(dir / file), slurp(again / file)) << file;
   }
+}
+
+// Two people carrying a plate together do not step in unison: by default the
+// second starts half a gait cycle after the first (scenes::default_gait_phase).
+TEST(Animate, CarriersDoNotWalkInLockstep) {
+  const fs::path dir = testing::temp_dir("animate_lockstep");
+  const auto run = eugene("animate columns -o " + quoted(dir / "out") + " --quiet", "lockstep");
+  ASSERT_EQ(run.status, 0) << run.err;
+  auto first = mocap::read_bvh(dir / "out" / "eugene.bvh");
+  auto second = mocap::read_bvh(dir / "out" / "cousin.bvh");
+  ASSERT_TRUE(first && second);
+  auto roles = mocap::find_roles(first->clip.skeleton);
+  ASSERT_TRUE(roles) << roles.error().what();
+  const int knee = roles->left_leg.knee;
+  ASSERT_GE(knee, 0);
+  ASSERT_EQ(first->clip.frame_count(), second->clip.frame_count());
+  int apart = 0;
+  for (int f = 0; f < first->clip.frame_count(); ++f) {
+    const double angle =
+        first->clip.frames[f].rotations[knee].angularDistance(second->clip.frames[f].rotations[knee]);
+    apart += angle > core::deg_to_rad(5.0) ? 1 : 0;
+  }
+  // Walking, one left knee bends while the other straightens.
+  EXPECT_GT(apart, first->clip.frame_count() / 2);
 }
 
 TEST(Animate, AnImpossibleTaskExitsOneWithOnlyAReport) {

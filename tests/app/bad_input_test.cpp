@@ -561,6 +561,10 @@ std::vector<Case> corpus() {
       "scene_actor_name_hidden", [] { return mariachi("name: eugenio", "name: .eugene-output"); },
       "actors[0].name: must be a plain file name"));
   c.push_back(scene_case(
+      "scene_gait_phase_range",
+      [] { return mariachi("    height: 1.75\n", "    height: 1.75\n    gait_phase: 1.5\n"); },
+      "gait_phase: is 1.5, outside 0 .. 1 of a gait cycle"));
+  c.push_back(scene_case(
       "scene_package_escapes", [] { return with_mesh("package://pkg/../../x.obj"); },
       "'package://pkg/../../x.obj' leaves the search path"));
   c.push_back(scene_case(
