@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <set>
 #include <string>
@@ -130,6 +131,14 @@ class SceneBuilder {
     return add(m);
   }
 
+  // [s] the smallest float32 time whose frame (time × fps) is at least `frame`.
+  static double key_time(unsigned frame, double fps) {
+    float time = static_cast<float>(frame / fps);
+    while (static_cast<double>(time) * fps < frame)
+      time = std::nextafter(time, std::numeric_limits<float>::max());
+    return time;
+  }
+
   void channel(const std::string& node, const std::vector<Transform>& local) {
     auto* c = new aiNodeAnim();
     c->mNodeName = aiString(node);
@@ -139,7 +148,7 @@ class SceneBuilder {
     c->mRotationKeys = new aiQuatKey[n];
     Quat previous = Quat::Identity();
     for (unsigned i = 0; i < n; ++i) {
-      // Ticks are frames: mTicksPerSecond is the frame rate.
+      // Ticks are frames here; finish() turns them into seconds.
       c->mPositionKeys[i] = aiVectorKey(i, point(local[i].translation()));
       Quat q = rotation(Quat(local[i].rotation()));
       if (i > 0 && q.dot(previous) < 0.0) q.coeffs() = -q.coeffs();  // no sign flips between keys
@@ -161,8 +170,16 @@ class SceneBuilder {
     if (!channels_.empty()) {
       auto* a = new aiAnimation();
       a->mName = aiString(animation);
-      a->mTicksPerSecond = fps;
-      a->mDuration = frames_ > 0 ? frames_ - 1 : 0;
+      // Keys in seconds, each the float nearest its frame's time from above:
+      // glTF stores times as float32, and 254 / 30 rounded to nearest is
+      // frame 253.99998, which tools that truncate frames (Blender's scene
+      // range) turn into 253, dropping the last frame.
+      a->mTicksPerSecond = 1.0;
+      for (aiNodeAnim* c : channels_) {
+        for (unsigned i = 0; i < c->mNumPositionKeys; ++i) c->mPositionKeys[i].mTime = key_time(i, fps);
+        for (unsigned i = 0; i < c->mNumRotationKeys; ++i) c->mRotationKeys[i].mTime = key_time(i, fps);
+      }
+      a->mDuration = key_time(frames_ > 0 ? frames_ - 1 : 0, fps);
       hand_over(a->mChannels, a->mNumChannels, channels_);
       std::vector<aiAnimation*> animations{a};
       hand_over(scene->mAnimations, scene->mNumAnimations, animations);

@@ -260,6 +260,20 @@ TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
     EXPECT_EQ(json["asset"]["extras"]["generator"], "eugene test");
     EXPECT_EQ(json["asset"]["extras"]["seed"], 42);
     EXPECT_EQ(json["asset"]["extras"]["scene_hash"], "0123abcd");
+    // Key times are float32: each is the float nearest its frame's time from
+    // above, so a tool that truncates time × fps to frames (Blender's scene
+    // range) still ends on the last frame rather than one before it.
+    const double fps = crowd.scene.fps;
+    const double last = crowd.walk.clip.frame_count() - 1;
+    for (const nlohmann::json& animation : json["animations"]) {
+      for (const nlohmann::json& sampler : animation["samplers"]) {
+        const nlohmann::json& input = json["accessors"][sampler["input"].get<std::size_t>()];
+        const float first_time = input["min"][0].get<float>(), last_time = input["max"][0].get<float>();
+        EXPECT_EQ(first_time, 0.0f);
+        EXPECT_GE(static_cast<double>(last_time) * fps, last);
+        EXPECT_LT(static_cast<double>(last_time) * fps, last + 1e-3);
+      }
+    }
 
 #ifdef EUGENE_WITH_RENDERER
     // The cameras come back as they went: eye, view direction, vertical
