@@ -292,53 +292,103 @@ core::Result<MotionLibrary> MotionLibrary::build(const std::vector<mocap::Clip>&
   }
   MotionLibrary library;
   library.phase_samples_ = settings.phase_samples;
-  const mocap::Clip* reference = nullptr;
-  double ankle_rest = 0.0, toe_rest = 0.0;
-  int rest_count = 0;
+
+  // Clips grouped by skeleton, each group's cycles cut with the joint roles
+  // of its first clip; the library is the group with the most usable cycles
+  // (the first such in file order), not whichever skeleton sorts first.
+  struct SkeletonGroup {
+    const mocap::Clip* reference = nullptr;
+    std::optional<mocap::JointRoles> roles;
+    std::string roles_problem;
+    int cycles = 0;
+  };
+  struct ClipResult {
+    ClipUse use;
+    int group = -1;  // -1: not cut (excluded, unusable)
+    std::vector<LibraryCycle> cycles;
+    double ankle_rest = 0.0, toe_rest = 0.0;
+    bool rest_measured = false;
+  };
+  std::vector<SkeletonGroup> groups;
+  std::vector<ClipResult> results;
   for (const mocap::Clip& clip : clips) {
-    ClipUse use{clip.name, 0, {}};
+    ClipResult result{{clip.name, 0, {}}, -1, {}, 0.0, 0.0, false};
     const bool excluded = std::find(settings.exclude_clips.begin(), settings.exclude_clips.end(),
                                     clip.name) != settings.exclude_clips.end();
     if (excluded) {
-      use.note = "excluded by settings";
+      result.use.note = "excluded by settings";
     } else if (std::string reason = clip.validate(); !reason.empty()) {
-      use.note = "unusable clip: " + reason;
-    } else if (reference && !same_hierarchy(reference->skeleton, clip.skeleton)) {
-      use.note = "different skeleton from " + reference->name;
+      result.use.note = "unusable clip: " + reason;
     } else {
-      bool ok = true;
-      if (!reference) {
-        auto roles = find_roles(clip.skeleton, settings.roles);
-        if (!roles) {
-          use.note = "joint roles missing: " + roles.error().message;
-          ok = false;
+      auto group = std::find_if(groups.begin(), groups.end(), [&](const SkeletonGroup& g) {
+        return same_hierarchy(g.reference->skeleton, clip.skeleton);
+      });
+      if (group == groups.end()) {
+        SkeletonGroup made;
+        made.reference = &clip;
+        if (auto roles = find_roles(clip.skeleton, settings.roles)) {
+          made.roles = *roles;
         } else {
-          reference = &clip;
-          library.skeleton_ = clip.skeleton;
-          library.roles_ = *roles;
+          made.roles_problem = "joint roles missing: " + roles.error().message;
         }
+        groups.push_back(std::move(made));
+        group = groups.end() - 1;
       }
-      std::vector<std::string> notes;
-      for (bool mirrored : {false, true}) {
-        if (!ok || (mirrored && !settings.add_mirrored)) continue;
-        auto cut = mirrored ? cut_cycles(mirror(clip), clip.name, true, library.roles_, settings)
-                            : cut_cycles(clip, clip.name, false, library.roles_, settings);
-        if (!cut) {
-          notes.push_back("gait analysis failed: " + cut.error().message);
-          break;
+      result.group = static_cast<int>(group - groups.begin());
+      if (!group->roles) {
+        result.use.note = group->roles_problem;
+      } else {
+        std::vector<std::string> notes;
+        for (bool mirrored : {false, true}) {
+          if (mirrored && !settings.add_mirrored) continue;
+          auto cut = mirrored ? cut_cycles(mirror(clip), clip.name, true, *group->roles, settings)
+                              : cut_cycles(clip, clip.name, false, *group->roles, settings);
+          if (!cut) {
+            notes.push_back("gait analysis failed: " + cut.error().message);
+            break;
+          }
+          if (!cut->note.empty()) notes.push_back(cut->note);
+          if (!mirrored) {
+            result.ankle_rest = cut->ankle_rest;
+            result.toe_rest = cut->toe_rest;
+            result.rest_measured = true;
+          }
+          result.use.cycles_used += static_cast<int>(cut->cycles.size());
+          for (LibraryCycle& c : cut->cycles) result.cycles.push_back(std::move(c));
         }
-        if (!cut->note.empty()) notes.push_back(cut->note);
-        if (!mirrored) {
-          ankle_rest += cut->ankle_rest;
-          toe_rest += cut->toe_rest;
-          ++rest_count;
-        }
-        use.cycles_used += static_cast<int>(cut->cycles.size());
-        for (LibraryCycle& c : cut->cycles) library.cycles_.push_back(std::move(c));
+        for (std::size_t i = 0; i < notes.size(); ++i) result.use.note += (i ? "; " : "") + notes[i];
+        group->cycles += result.use.cycles_used;
       }
-      for (std::size_t i = 0; i < notes.size(); ++i) use.note += (i ? "; " : "") + notes[i];
     }
-    library.uses_.push_back(std::move(use));
+    results.push_back(std::move(result));
+  }
+  int chosen = -1;
+  for (int g = 0; g < static_cast<int>(groups.size()); ++g)
+    if (groups[g].roles && (chosen < 0 || groups[g].cycles > groups[chosen].cycles)) chosen = g;
+  if (chosen < 0 && !groups.empty()) chosen = 0;  // no roles anywhere: the notes say why
+  const mocap::Clip* reference = chosen >= 0 ? groups[chosen].reference : nullptr;
+  double ankle_rest = 0.0, toe_rest = 0.0;
+  int rest_count = 0;
+  if (reference && groups[chosen].roles) {
+    library.skeleton_ = reference->skeleton;
+    library.roles_ = *groups[chosen].roles;
+  }
+  for (ClipResult& result : results) {
+    if (result.group >= 0 && result.group != chosen) {
+      const SkeletonGroup& other = groups[result.group];
+      result.use.note = "different skeleton from " + reference->name + " (whose skeleton " +
+                        std::to_string(groups[chosen].cycles) + " cycles share; this one's " +
+                        std::to_string(other.cycles) + ")";
+      result.use.cycles_used = 0;
+    } else if (result.group == chosen) {
+      if (result.rest_measured) {
+        ankle_rest += result.ankle_rest;
+        toe_rest += result.toe_rest;
+        ++rest_count;
+      }
+      for (LibraryCycle& c : result.cycles) library.cycles_.push_back(std::move(c));
+    }
+    library.uses_.push_back(std::move(result.use));
   }
 
   const auto refuse = [&](const std::string& why) {

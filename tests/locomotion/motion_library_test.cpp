@@ -1,6 +1,7 @@
 #include "locomotion/motion_library.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -109,6 +110,8 @@ TEST(MotionLibrary, RefusesTooFewCyclesSayingWhichClipsWereUsedAndWhy) {
   MotionLibrarySettings settings;
   settings.add_mirrored = false;
   for (int c = 2; c < 20; ++c) settings.exclude_cycles.push_back({kWalk, c});
+  // The other skeleton has fewer cycles still, so it is the one left out.
+  for (int c = 1; c < 20; ++c) settings.exclude_cycles.push_back({"renamed", c});
   auto library = MotionLibrary::build({walk, other}, settings);
   ASSERT_FALSE(library);
   EXPECT_EQ(library.error().code, core::ErrorCode::kBadInput);
@@ -139,6 +142,33 @@ TEST(MotionLibrary, LoadsADirectoryAndRefusesAnEmptyOne) {
   ASSERT_FALSE(none);
   EXPECT_EQ(none.error().code, core::ErrorCode::kBadInput);
   EXPECT_TRUE(contains(none.error().message, "no .bvh files")) << none.error().message;
+}
+
+// The skeleton most usable cycles share decides, not the first file: a CMU
+// capture named to sort first among the project's own clips is left out,
+// and says why.
+TEST(MotionLibrary, TheSkeletonMostCyclesShareIsTheLibrarys) {
+  EUGENE_REQUIRE_SHARED();
+  const auto dir = testing::temp_dir("motion_library_mixed");
+  std::filesystem::copy_file(testing::shared_dir() / "mocap" / "cmu" / "35_07.bvh", dir / "a_cmu_35_07.bvh");
+  const auto own = testing::source_dir() / "assets" / "motion";
+  int own_clips = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(own)) {
+    if (entry.path().extension() != ".bvh") continue;
+    std::filesystem::copy_file(entry.path(), dir / entry.path().filename());
+    ++own_clips;
+  }
+  auto library = MotionLibrary::load(dir);
+  ASSERT_TRUE(library) << library.error().what();
+  auto reference = MotionLibrary::load(own);
+  ASSERT_TRUE(reference) << reference.error().what();
+  EXPECT_EQ(library->skeleton().size(), reference->skeleton().size());
+  EXPECT_EQ(library->cycles().size(), reference->cycles().size());
+  ASSERT_EQ(library->clip_uses().size(), static_cast<std::size_t>(own_clips + 1));
+  const ClipUse& cmu = library->clip_uses().front();
+  EXPECT_EQ(cmu.clip, "a_cmu_35_07");
+  EXPECT_EQ(cmu.cycles_used, 0);
+  EXPECT_TRUE(contains(cmu.note, "different skeleton from")) << cmu.note;
 }
 
 }  // namespace
