@@ -7,12 +7,18 @@
 #include <utility>
 
 #include "kinematics/two_bone_ik.h"
+#include "locomotion/foot_geometry.h"
 #include "locomotion/quality.h"
 
 namespace eugene::locomotion {
 namespace {
 
 using core::Vec2;
+using foot_geometry::close_gaps;
+using foot_geometry::lowering_to_reach;
+using foot_geometry::pelvis_forward;
+using foot_geometry::point_within_reach;
+using foot_geometry::rolled_toward;
 
 // Fraction of the leg's length beyond which pins are approached softly,
 // unless the captured leg itself is straighter there: a walk's stance knee
@@ -50,89 +56,6 @@ constexpr double kMaxLowering = 0.04;
 constexpr double kLoweringMargin = 0.005;
 // [s] half-width of the smooth bump a pelvis lowering is spread over.
 constexpr double kLoweringSpread = 0.15;
-
-// The pelvis's forward direction on the floor: (left hip - right hip) x up.
-core::Vec3 pelvis_forward(const WorldPose& world, const mocap::JointRoles& roles) {
-  const core::Vec3 across = world.positions[roles.left_leg.hip] - world.positions[roles.right_leg.hip];
-  return across.cross(core::Vec3::UnitZ()).normalized();
-}
-
-// How far `hip` must come down for `target` to be within `radius` of it
-// (all [m, world]); 0 when no height reaches it (coming down cannot help).
-double lowering_to_reach(const core::Vec3& hip, const core::Vec3& target, double radius) {
-  const double across2 = (target - hip).head<2>().squaredNorm();
-  if (across2 >= radius * radius) return 0.0;
-  return std::max(0.0, hip.z() - target.z() - std::sqrt(radius * radius - across2));
-}
-
-// The point at distance `radius` from `hip` and `foot_length` from `toe`
-// nearest `preferred` (all [m, world]): where an ankle turned about its toe
-// comes within the leg's reach. nullopt when no such point exists.
-std::optional<core::Vec3> point_within_reach(const core::Vec3& hip, double radius, const core::Vec3& toe,
-                                             double foot_length, const core::Vec3& preferred) {
-  const core::Vec3 axis = hip - toe;
-  const double d = axis.norm();
-  if (d < 1e-9 || d > radius + foot_length || d < std::abs(radius - foot_length)) return std::nullopt;
-  const core::Vec3 u = axis / d;
-  const double a = (d * d + foot_length * foot_length - radius * radius) / (2.0 * d);
-  const core::Vec3 centre = toe + a * u;
-  const double circle = std::sqrt(std::max(0.0, foot_length * foot_length - a * a));
-  core::Vec3 off = preferred - centre;
-  off -= off.dot(u) * u;
-  if (off.squaredNorm() < 1e-18) return std::nullopt;
-  return centre + circle * off.normalized();
-}
-
-// A foot off the floor for a frame or two within a contact (a vote
-// flickering near its threshold) keeps its pins: it would hop otherwise.
-void close_gaps(std::vector<unsigned char>& heel, std::vector<unsigned char>& toe, int max_gap) {
-  const int frames = static_cast<int>(heel.size());
-  for (int f = 1; f < frames;) {
-    if (heel[f] || toe[f]) {
-      ++f;
-      continue;
-    }
-    int end = f;
-    while (end < frames && !heel[end] && !toe[end]) ++end;
-    if (end < frames && end - f <= max_gap) {
-      for (int g = f; g < end; ++g) {
-        heel[g] = heel[f - 1];
-        toe[g] = toe[f - 1];
-      }
-    }
-    f = end;
-  }
-}
-
-// `target` with the ankle turned about `toe` (its pin [m, world]) from
-// `before` no farther than `max_step` [m] on the floor, unless the leg (hip
-// [m, world]) reaches no nearer than `max_reach` [m]: then as near as it
-// does. (The target itself is within reach.)
-FootTarget rolled_toward(const core::Vec3& before, const core::Vec3& toe, double max_step,
-                         const core::Vec3& hip, double max_reach, FootTarget target) {
-  if ((target.ankle - before).head<2>().norm() <= max_step) return target;
-  const core::Vec3 from = before - toe;
-  const core::Quat full = core::Quat::FromTwoVectors(from, target.ankle - toe);
-  const auto turned = [&](double fraction) -> core::Vec3 {
-    return toe + core::Quat::Identity().slerp(fraction, full) * from;
-  };
-  const auto bisect = [](double low, double high, const auto& past) {
-    for (int i = 0; i < 30; ++i) {
-      const double middle = 0.5 * (low + high);
-      (past(middle) ? high : low) = middle;
-    }
-    return std::pair{low, high};
-  };
-  double fraction =
-      bisect(0.0, 1.0, [&](double x) { return (turned(x) - before).head<2>().norm() > max_step; }).first;
-  if ((turned(fraction) - hip).norm() > max_reach) {
-    fraction = bisect(fraction, 1.0, [&](double x) { return (turned(x) - hip).norm() <= max_reach; }).second;
-  }
-  const core::Vec3 ankle = turned(fraction);
-  target.turn = core::Quat::FromTwoVectors(toe - target.ankle, toe - ankle) * target.turn;
-  target.ankle = ankle;
-  return target;
-}
 
 // Plans one foot over the whole motion (see foot_lock.h).
 struct FootPlanner {
