@@ -205,8 +205,4 @@ RestPoses rest_poses(const mocap::Clip& clip, const mocap::JointRoles& roles, co
   return rest;
 }
 
-double twist_continuity_deg(const mocap::Clip& clip, double reference_fps) {
-  return core::rad_to_deg(continuity(clip).max_joint_step_rad) * clip.fps / reference_fps;
-}
-
 }  // namespace eugene::locomotion

@@ -1,5 +1,5 @@
 #pragma once
-// The DESIGN §5 figures that look at a walk as an animator does: knee and
+// Figures that look at a walk as an animator does (docs/report-figures.md): knee and
 // pelvis against the source cycles, feet sliding at floor height whatever
 // their speed, and the poses of standing frames.
 
@@ -61,9 +61,5 @@ struct RestPoses {
 };
 RestPoses rest_poses(const mocap::Clip& clip, const mocap::JointRoles& roles, const Trajectory& trajectory,
                      double flat = 0.01);
-
-// Twist continuity: the largest frame-to-frame rotation of any joint about
-// any axis [deg per frame at reference_fps].
-double twist_continuity_deg(const mocap::Clip& clip, double reference_fps = 30.0);
 
 }  // namespace eugene::locomotion

@@ -105,13 +105,5 @@ TEST(Naturalness, RestPosesFindAHeelUpWhileStanding) {
   EXPECT_GT(rest.worst_lift_m, 0.07);
 }
 
-TEST(Naturalness, TwistContinuityIsTheLargestJointStepInDegreesAtThirtyFps) {
-  Legs legs = make_legs(3, 60.0);
-  legs.clip.frames[2].rotations[1] =
-      core::Quat(Eigen::AngleAxisd(core::deg_to_rad(10.0), core::Vec3::UnitZ()));
-  // 10° in one frame at 60 fps is 20° per frame at 30.
-  EXPECT_NEAR(twist_continuity_deg(legs.clip), 20.0, 1e-6);
-}
-
 }  // namespace
 }  // namespace eugene::locomotion
