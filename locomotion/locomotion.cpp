@@ -173,16 +173,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
   }
   result.phase.resize(static_cast<std::size_t>(frames));
 
-  // The fixed joints above the pelvis, composed once.
-  core::Transform above_pelvis = core::Transform::Identity();
-  for (std::size_t i = 0; i < library.pelvis_ancestors().size(); ++i) {
-    core::Transform local = core::Transform::Identity();
-    local.translation() = library.ancestor_translations()[i];
-    local.linear() = library.ancestor_rotations()[i].toRotationMatrix();
-    above_pelvis = above_pelvis * local;
-  }
-  const core::Quat above_rotation(above_pelvis.rotation());
-  const core::Quat above_inverse = above_rotation.conjugate();
+  const PelvisAncestry& ancestry = library.pelvis_ancestry();
 
   BlendedSample blend;
   blend.resize(joints);
@@ -215,10 +206,6 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
       pose.rotations[j] = rest > 0.0 ? nlerp(blend.rotations[j], standing[j], rest) : blend.rotations[j];
       pose.translations[j] = blend.translations[j];
     }
-    for (std::size_t i = 0; i < library.pelvis_ancestors().size(); ++i) {
-      pose.rotations[library.pelvis_ancestors()[i]] = library.ancestor_rotations()[i];
-      pose.translations[library.pelvis_ancestors()[i]] = library.ancestor_translations()[i];
-    }
 
     // Pelvis on the trajectory, plus the in-cycle offsets from the mean path.
     const core::Vec3 offset = (1.0 - rest) * blend.pelvis_offset + rest * library.standing_pelvis_offset();
@@ -226,9 +213,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     const core::Vec3 planar(settings.forward_surge * offset.x(), settings.sway_scale * offset.y(), 0.0);
     const core::Vec3 pelvis_position =
         core::Vec3(s.position.x(), s.position.y(), offset.z()) + heading * planar;
-    const core::Quat pelvis_rotation = heading * pose.rotations[roles.pelvis];
-    pose.rotations[roles.pelvis] = (above_inverse * pelvis_rotation).normalized();
-    pose.translations[roles.pelvis] = above_pelvis.inverse() * pelvis_position;
+    ancestry.place(pose, roles.pelvis, heading * pose.rotations[roles.pelvis], pelvis_position);
 
     // Standing still, a joint is planted when it is down in the standing
     // pose: the trailing heel of a double support stays up.
@@ -291,7 +276,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
         changed = true;
         lowered[f] += more;
         core::Vec3& pelvis = result.clip.frames[f].translations[roles.pelvis];
-        pelvis = above_pelvis.inverse() * (above_pelvis * pelvis - more * core::Vec3::UnitZ());
+        pelvis = ancestry.above.inverse() * (ancestry.above * pelvis - more * core::Vec3::UnitZ());
         world_pose(skeleton, result.clip.frames[f], blended[f]);
       }
       if (!changed) break;

@@ -24,7 +24,7 @@
 // Root. The pelvis's floor position and yaw are put on the trajectory sample
 // of the same frame, plus the blended in-cycle sway, surge (both scaled),
 // height and yaw oscillation relative to the cycle's mean path. Joints above
-// the pelvis keep the library's fixed values (MotionLibrary::pelvis_ancestors()).
+// the pelvis keep the library's fixed values (MotionLibrary::pelvis_ancestry()).
 //
 // Feet. Once the whole blended motion is made, foot locking (foot_lock.h)
 // plans every contact at once: the joints the contact vote plants, and those

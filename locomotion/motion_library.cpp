@@ -418,14 +418,7 @@ core::Result<MotionLibrary> MotionLibrary::build(const std::vector<mocap::Clip>&
   if (!space) return refuse(space.error().message);
   library.space_ = std::move(*space);
 
-  for (int j = library.skeleton_.joints[library.roles_.pelvis].parent; j >= 0;
-       j = library.skeleton_.joints[j].parent) {
-    library.ancestors_.insert(library.ancestors_.begin(), j);
-  }
-  for (int j : library.ancestors_) {
-    library.ancestor_translations_.push_back(reference->frames.front().translations[j]);
-    library.ancestor_rotations_.push_back(reference->frames.front().rotations[j]);
-  }
+  library.ancestry_ = PelvisAncestry::of(library.skeleton_, library.roles_.pelvis, reference->frames.front());
   library.ankle_rest_height_ = ankle_rest / rest_count;
   library.toe_rest_height_ = toe_rest / rest_count;
 
@@ -440,9 +433,7 @@ core::Result<MotionLibrary> MotionLibrary::build(const std::vector<mocap::Clip>&
                          slowest->rotations.begin() + (k + 1) * joints);
   input.translations = slowest->translations;
   input.pelvis_height = slowest->pelvis_offset[k].z();
-  input.ancestors = library.ancestors_;
-  input.ancestor_translations = library.ancestor_translations_;
-  input.ancestor_rotations = library.ancestor_rotations_;
+  input.ancestry = library.ancestry_;
   input.ankle_height = library.ankle_rest_height_;
   input.toe_height = library.toe_rest_height_;
   const StandingPose standing = make_standing_pose(library.skeleton_, library.roles_, input);

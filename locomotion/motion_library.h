@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "locomotion/pelvis_ancestry.h"
 #include "locomotion/velocity_space.h"
 #include "mocap/gait.h"
 #include "mocap/roles.h"
@@ -121,9 +122,7 @@ class MotionLibrary {
   // Joints from the root down to the pelvis's parent, root first, with their
   // local transforms fixed to the first clip's first frame: the pelvis carries
   // the motion (in the Bandai Namco files a static root sits above it).
-  const std::vector<int>& pelvis_ancestors() const { return ancestors_; }
-  const std::vector<core::Vec3>& ancestor_translations() const { return ancestor_translations_; }
-  const std::vector<core::Quat>& ancestor_rotations() const { return ancestor_rotations_; }
+  const PelvisAncestry& pelvis_ancestry() const { return ancestry_; }
 
   // Resting heights of the foot joints in the sources [m, world z]: where a
   // planted ankle or toe sits (for contact-height checks).
@@ -142,9 +141,7 @@ class MotionLibrary {
   std::vector<core::Quat> standing_rotations_;
   unsigned char standing_contacts_ = 0;
   core::Vec3 standing_pelvis_ = core::Vec3::Zero();
-  std::vector<int> ancestors_;
-  std::vector<core::Vec3> ancestor_translations_;
-  std::vector<core::Quat> ancestor_rotations_;
+  PelvisAncestry ancestry_;
   double ankle_rest_height_ = 0.0;
   double toe_rest_height_ = 0.0;
 };

@@ -90,14 +90,6 @@ GaitShape source_gait_shape(const MotionLibrary& library, double speed, double s
   const mocap::Skeleton& skeleton = library.skeleton();
   const int joints = skeleton.size();
   const int pelvis_joint = library.roles().pelvis;
-  core::Transform above_pelvis = core::Transform::Identity();
-  for (std::size_t i = 0; i < library.pelvis_ancestors().size(); ++i) {
-    core::Transform local = core::Transform::Identity();
-    local.translation() = library.ancestor_translations()[i];
-    local.linear() = library.ancestor_rotations()[i].toRotationMatrix();
-    above_pelvis = above_pelvis * local;
-  }
-  const core::Quat above_inverse = core::Quat(above_pelvis.rotation()).conjugate();
   GaitShape best;
   double smallest = std::numeric_limits<double>::infinity();
   std::vector<double> pelvis;
@@ -113,14 +105,9 @@ GaitShape source_gait_shape(const MotionLibrary& library, double speed, double s
         pose.rotations[j] = cycle->rotations[k * joints + j];
         pose.translations[j] = cycle->translations[j];
       }
-      for (std::size_t i = 0; i < library.pelvis_ancestors().size(); ++i) {
-        pose.rotations[library.pelvis_ancestors()[i]] = library.ancestor_rotations()[i];
-        pose.translations[library.pelvis_ancestors()[i]] = library.ancestor_translations()[i];
-      }
       const core::Vec3 along(cycle->stride * k / samples, 0.0, 0.0);
-      pose.rotations[pelvis_joint] =
-          (above_inverse * cycle->rotations[k * joints + pelvis_joint]).normalized();
-      pose.translations[pelvis_joint] = above_pelvis.inverse() * (cycle->pelvis_offset[k] + along);
+      library.pelvis_ancestry().place(pose, pelvis_joint, cycle->rotations[k * joints + pelvis_joint],
+                                      cycle->pelvis_offset[k] + along);
       clip.frames.push_back(std::move(pose));
     }
     const GaitShape shape =

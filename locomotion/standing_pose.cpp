@@ -71,19 +71,9 @@ StandingPose make_standing_pose(const mocap::Skeleton& skeleton, const mocap::Jo
     pose.rotations[j] = input.rotations[j];
     pose.translations[j] = input.translations[j];
   }
-  core::Transform above = core::Transform::Identity();
-  for (std::size_t i = 0; i < input.ancestors.size(); ++i) {
-    pose.rotations[input.ancestors[i]] = input.ancestor_rotations[i];
-    pose.translations[input.ancestors[i]] = input.ancestor_translations[i];
-    core::Transform local = core::Transform::Identity();
-    local.translation() = input.ancestor_translations[i];
-    local.linear() = input.ancestor_rotations[i].toRotationMatrix();
-    above = above * local;
-  }
-  const Quat above_rotation(above.rotation());
-  pose.rotations[pelvis] = (above_rotation.conjugate() * input.rotations[pelvis]).normalized();
+  const PelvisAncestry& ancestry = input.ancestry;
   const auto place_pelvis = [&](double height) {
-    pose.translations[pelvis] = above.inverse() * Vec3(0.0, 0.0, height);
+    ancestry.place(pose, pelvis, input.rotations[pelvis], Vec3(0.0, 0.0, height));
   };
   place_pelvis(input.pelvis_height);
 
@@ -134,7 +124,7 @@ StandingPose make_standing_pose(const mocap::Skeleton& skeleton, const mocap::Jo
 
   StandingPose standing;
   standing.rotations.assign(pose.rotations.begin(), pose.rotations.end());
-  standing.rotations[pelvis] = (above_rotation * pose.rotations[pelvis]).normalized();
+  standing.rotations[pelvis] = (ancestry.above_rotation * pose.rotations[pelvis]).normalized();
   standing.pelvis_height = pelvis_height;
   return standing;
 }

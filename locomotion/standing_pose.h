@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "locomotion/pelvis_ancestry.h"
 #include "mocap/roles.h"
 #include "mocap/skeleton.h"
 
@@ -20,10 +21,7 @@ struct StandingPoseInput {
   std::vector<core::Quat> rotations;
   std::vector<core::Vec3> translations;  // [m, parent frame] per joint
   double pelvis_height = 0.0;
-  // The fixed joints above the pelvis (MotionLibrary::pelvis_ancestors()).
-  std::vector<int> ancestors;
-  std::vector<core::Vec3> ancestor_translations;
-  std::vector<core::Quat> ancestor_rotations;
+  PelvisAncestry ancestry;                      // MotionLibrary::pelvis_ancestry()
   double ankle_height = 0.0, toe_height = 0.0;  // [m] where a planted ankle and toe sit
 };
 

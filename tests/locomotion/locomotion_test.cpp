@@ -111,8 +111,8 @@ TEST(Locomotion, ACyclesOwnVelocityReproducesItsJointRotations) {
     const double a = position - std::floor(position);
     for (int j = 0; j < joints; ++j) {
       if (j == library.roles().pelvis) continue;
-      if (std::find(library.pelvis_ancestors().begin(), library.pelvis_ancestors().end(), j) !=
-          library.pelvis_ancestors().end())
+      if (std::find(library.pelvis_ancestry().joints.begin(), library.pelvis_ancestry().joints.end(), j) !=
+          library.pelvis_ancestry().joints.end())
         continue;
       const core::Quat expected = cycle.rotations[k0 * joints + j].slerp(a, cycle.rotations[k1 * joints + j]);
       worst = std::max(worst, core::rotation_angle_between(expected, result->clip.frames[f].rotations[j]));
