@@ -243,6 +243,32 @@ struct Crowd {
   }
 };
 
+// The key times [s] of every animation sampler of a GLB, read from its
+// binary chunk.
+std::vector<std::vector<float>> animation_key_times(const fs::path& glb, const nlohmann::json& json) {
+  const auto bytes = core::read_file(glb, 64u << 20);
+  EXPECT_TRUE(bytes.has_value());
+  if (!bytes) return {};
+  std::uint32_t json_length = 0;
+  std::memcpy(&json_length, bytes->data() + 12, 4);
+  const std::size_t bin = 20 + json_length + 8;  // the binary chunk's data
+  std::vector<std::vector<float>> times;
+  for (const nlohmann::json& animation : json["animations"]) {
+    for (const nlohmann::json& sampler : animation["samplers"]) {
+      const nlohmann::json& accessor = json["accessors"][sampler["input"].get<std::size_t>()];
+      const nlohmann::json& view = json["bufferViews"][accessor["bufferView"].get<std::size_t>()];
+      const std::size_t offset =
+          bin + view.value("byteOffset", std::size_t{0}) + accessor.value("byteOffset", std::size_t{0});
+      std::vector<float> keys(accessor["count"].get<std::size_t>());
+      EXPECT_LE(offset + 4 * keys.size(), bytes->size());
+      if (offset + 4 * keys.size() > bytes->size()) return {};
+      std::memcpy(keys.data(), bytes->data() + offset, 4 * keys.size());
+      times.push_back(std::move(keys));
+    }
+  }
+  return times;
+}
+
 TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
   const Crowd crowd;
   ASSERT_FALSE(crowd.walk.mesh.positions.empty());
@@ -272,6 +298,18 @@ TEST(GltfExport, TwoActorsAnObjectAndTheEnvironmentAreNamedAnimatedAndValid) {
         EXPECT_EQ(first_time, 0.0f);
         EXPECT_GE(static_cast<double>(last_time) * fps, last);
         EXPECT_LT(static_cast<double>(last_time) * fps, last + 1e-3);
+      }
+    }
+    // And every key, not only the last: of this 241-frame clip at 30 fps the
+    // last key's time is exact, while frames 17, 19, 21, ... round below.
+    if (format == GltfFormat::kGlb) {
+      const auto times = animation_key_times(out, json);
+      ASSERT_FALSE(times.empty());
+      for (const std::vector<float>& keys : times) {
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+          ASSERT_GE(static_cast<double>(keys[i]) * fps, static_cast<double>(i)) << "key " << i;
+          ASSERT_LT(static_cast<double>(keys[i]) * fps, i + 1e-3) << "key " << i;
+        }
       }
     }
 
