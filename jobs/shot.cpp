@@ -12,29 +12,13 @@
 #include "exporters/gltf_export.h"
 #include "exporters/top_view.h"
 #include "jobs/reports.h"
-#include "locomotion/quality.h"
+#include "locomotion/naturalness.h"
 #include "mocap/bvh.h"
 
 namespace eugene::jobs {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Per joint, the height [m] the ankles and toes keep above the floor when
-// planted in the clip (0 for the other joints).
-std::vector<double> planted_heights(const mocap::Clip& clip, const mocap::JointRoles& roles) {
-  std::vector<double> heights(static_cast<std::size_t>(clip.skeleton.size()), 0.0);
-  std::vector<std::vector<double>> track(heights.size());
-  std::vector<core::Transform> world;
-  for (const mocap::Pose& pose : clip.frames) {
-    mocap::forward_kinematics(clip.skeleton, pose, world);
-    for (int joint : {roles.left_leg.ankle, roles.left_leg.toe, roles.right_leg.ankle, roles.right_leg.toe})
-      if (joint >= 0) track[joint].push_back(world[joint].translation().z());
-  }
-  for (std::size_t j = 0; j < heights.size(); ++j)
-    if (!track[j].empty()) heights[j] = locomotion::planted_height(std::move(track[j]));
-  return heights;
-}
 
 // Every actor skinned with a body fitted to its skeleton, the object, the
 // environment: what a studio opens.
@@ -52,7 +36,7 @@ core::Result<void> write_scene_glb(const fs::path& file, const SceneJob& job,
     const mocap::Clip& clip = run.animation.actors[a].clip;
     const mocap::JointRoles& roles = job.cast.actor(static_cast<int>(a)).roles();
     auto mesh = exporters::fit_body_mesh(clip.skeleton, roles, exporters::choose_bind_pose(clip, roles),
-                                         planted_heights(clip, roles));
+                                         locomotion::planted_foot_heights(clip, roles));
     if (!mesh) return std::unexpected(mesh.error());
     scene.actors.push_back({job.scene.actors[a].name, &clip.skeleton, &clip, std::move(*mesh)});
   }

@@ -1,20 +1,39 @@
 #include "locomotion/naturalness.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 namespace eugene::locomotion {
 namespace {
 
-std::vector<std::vector<core::Vec3>> positions_of(const mocap::Clip& clip) {
-  std::vector<std::vector<core::Vec3>> positions(clip.frames.size());
+using Positions = std::vector<std::vector<core::Vec3>>;  // [frame][joint] [m, world]
+
+Positions positions_of(const mocap::Clip& clip) {
+  Positions positions(clip.frames.size());
   std::vector<core::Transform> world;
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
     mocap::forward_kinematics(clip.skeleton, clip.frames[f], world);
     for (const core::Transform& t : world) positions[f].push_back(t.translation());
   }
   return positions;
+}
+
+std::array<int, 4> foot_joints(const mocap::JointRoles& roles) {
+  return {roles.left_leg.ankle, roles.left_leg.toe, roles.right_leg.ankle, roles.right_leg.toe};
+}
+
+std::vector<double> planted_foot_heights(const Positions& positions, const mocap::JointRoles& roles,
+                                         int joints) {
+  std::vector<double> planted(static_cast<std::size_t>(joints), 0.0);
+  for (int joint : foot_joints(roles)) {
+    if (joint < 0 || positions.empty()) continue;
+    std::vector<double> heights;
+    for (const auto& frame : positions) heights.push_back(frame[joint].z());
+    planted[joint] = planted_height(std::move(heights));
+  }
+  return planted;
 }
 
 double median(std::vector<double> values) {
@@ -52,6 +71,10 @@ GaitShape shape_of(const mocap::Clip& clip, const mocap::JointRoles& roles,
 }
 
 }  // namespace
+
+std::vector<double> planted_foot_heights(const mocap::Clip& clip, const mocap::JointRoles& roles) {
+  return planted_foot_heights(positions_of(clip), roles, clip.skeleton.size());
+}
 
 double knee_flexion(const std::vector<core::Vec3>& p, const mocap::LegRoles& leg) {
   const core::Vec3 thigh = p[leg.knee] - p[leg.hip], shank = p[leg.ankle] - p[leg.knee];
@@ -125,13 +148,12 @@ GaitShape source_gait_shape(const MotionLibrary& library, double speed, double s
 
 FloorSlide floor_slide(const mocap::Clip& clip, const mocap::JointRoles& roles, double tolerance,
                        double limit) {
-  const auto positions = positions_of(clip);
+  const Positions positions = positions_of(clip);
+  const std::vector<double> planted = planted_foot_heights(positions, roles, clip.skeleton.size());
   FloorSlide slide;
-  for (int joint : {roles.left_leg.ankle, roles.left_leg.toe, roles.right_leg.ankle, roles.right_leg.toe}) {
+  for (int joint : foot_joints(roles)) {
     if (joint < 0 || positions.empty()) continue;
-    std::vector<double> heights;
-    for (const auto& frame : positions) heights.push_back(frame[joint].z());
-    const double floor = planted_height(heights) + tolerance;
+    const double floor = planted[joint] + tolerance;
     double travel = 0.0;
     int first = -1;
     const auto close_run = [&](int last) {
@@ -162,25 +184,16 @@ FloorSlide floor_slide(const mocap::Clip& clip, const mocap::JointRoles& roles, 
 
 RestPoses rest_poses(const mocap::Clip& clip, const mocap::JointRoles& roles, const Trajectory& trajectory,
                      double flat) {
-  const auto positions = positions_of(clip);
+  const Positions positions = positions_of(clip);
+  const std::vector<double> planted = planted_foot_heights(positions, roles, clip.skeleton.size());
   RestPoses rest;
   rest.min_feet_apart_m = std::numeric_limits<double>::infinity();
-  std::vector<double> planted;
-  for (int joint : {roles.left_leg.ankle, roles.left_leg.toe, roles.right_leg.ankle, roles.right_leg.toe}) {
-    std::vector<double> heights;
-    if (joint >= 0)
-      for (const auto& frame : positions) heights.push_back(frame[joint].z());
-    planted.push_back(planted_height(heights));
-  }
   for (std::size_t f = 0; f < positions.size() && f < trajectory.samples.size(); ++f) {
     if (trajectory.samples[f].v != 0.0 || trajectory.samples[f].omega != 0.0) continue;
     ++rest.frames;
     double lift = 0.0;
-    int i = 0;
-    for (int joint : {roles.left_leg.ankle, roles.left_leg.toe, roles.right_leg.ankle, roles.right_leg.toe}) {
-      if (joint >= 0) lift = std::max(lift, positions[f][joint].z() - planted[i]);
-      ++i;
-    }
+    for (int joint : foot_joints(roles))
+      if (joint >= 0) lift = std::max(lift, positions[f][joint].z() - planted[joint]);
     if (lift > flat) ++rest.frames_not_flat;
     rest.worst_lift_m = std::max(rest.worst_lift_m, lift);
     const double apart =

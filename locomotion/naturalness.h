@@ -37,6 +37,10 @@ double median_walking_speed(const Trajectory& trajectory, double min_speed = 0.3
 // the reference an output at that speed is held to.
 GaitShape source_gait_shape(const MotionLibrary& library, double speed, double speed_window = 0.15);
 
+// Per joint, the height [m] each ankle and toe joint keeps when planted in
+// the clip (planted_height of its heights); 0 for every other joint.
+std::vector<double> planted_foot_heights(const mocap::Clip& clip, const mocap::JointRoles& roles);
+
 // Floor slide: for each ankle and toe joint, the runs of frames in which it
 // is at most `tolerance` [m] above its planted height (the 5th percentile of
 // its height over the clip), and the horizontal travel of each run.

@@ -262,9 +262,8 @@ Result<Scene> read_scene(Loader& loader, const YAML::Node& root, const fs::path&
   if (actors.size() > kMaxActors)
     return top->error("actors", "more than " + std::to_string(kMaxActors) + " actors");
   for (std::size_t i = 0; i < actors.size(); ++i) {
-    auto actor = read_actor(loader, actors[i], "actors[" + std::to_string(i) + "]");
+    auto actor = read_actor(loader, actors[i], static_cast<int>(i));
     if (!actor) return std::unexpected(actor.error());
-    if (!actors[i]["gait_phase"]) actor->gait_phase = default_gait_phase(static_cast<int>(i));
     for (const Actor& other : scene.actors) {
       if (other.name == actor->name) {
         return key_error(loader.context, actors[i], "actors[" + std::to_string(i) + "].name",

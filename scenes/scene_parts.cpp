@@ -219,7 +219,8 @@ Result<PlanarPose> read_planar(Loader& loader, Fields& fields, const std::string
 
 }  // namespace
 
-Result<Actor> read_actor(Loader& loader, const YAML::Node& node, const std::string& path) {
+Result<Actor> read_actor(Loader& loader, const YAML::Node& node, int index) {
+  const std::string path = "actors[" + std::to_string(index) + "]";
   auto fields = Fields::of(loader.context, node, path);
   if (!fields) return std::unexpected(fields.error());
   Actor actor;
@@ -251,11 +252,9 @@ Result<Actor> read_actor(Loader& loader, const YAML::Node& node, const std::stri
   if (!height) return std::unexpected(height.error());
   actor.radius = *radius;
   actor.height = *height;
-  if (fields->has("gait_phase")) {
-    auto phase = fields->number("gait_phase", kGaitPhase);
-    if (!phase) return std::unexpected(phase.error());
-    actor.gait_phase = *phase - std::floor(*phase);
-  }
+  auto phase = fields->number("gait_phase", kGaitPhase, 1.0, default_gait_phase(index));
+  if (!phase) return std::unexpected(phase.error());
+  actor.gait_phase = *phase - std::floor(*phase);
   if (fields->has("limits")) {
     auto limits = fields->map("limits");
     if (!limits) return std::unexpected(limits.error());

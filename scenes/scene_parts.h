@@ -64,7 +64,7 @@ core::Result<core::Transform> read_pose(Loader& loader, Fields& parent, const st
                                         bool required);
 core::Result<Body> read_body(Loader& loader, const YAML::Node& node, const std::string& path,
                              bool name_required);
-core::Result<Actor> read_actor(Loader& loader, const YAML::Node& node, const std::string& path);
+core::Result<Actor> read_actor(Loader& loader, const YAML::Node& node, int index);
 core::Result<CarriedObject> read_object(Loader& loader, Fields& top, const std::vector<Actor>& actors);
 
 }  // namespace eugene::scenes::scene_parts
