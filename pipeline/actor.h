@@ -53,6 +53,7 @@ struct ActorFigures {
   std::optional<Feet> feet;
   locomotion::PathError path;
   locomotion::Continuity continuity;
+  SelfContact self_contact;  // the body model's arms against the rest of it
   int outside_hull_frames = 0;
   int uncovered_hull_frames = 0;  // of those, beyond the start and stop ramps (LocomotionReport)
 };

@@ -9,6 +9,9 @@ namespace {
 
 int hand_index(scenes::Hand hand) { return hand == scenes::Hand::kLeft ? 0 : 1; }
 
+const double kOutwardStep = core::deg_to_rad(1.0);       // [rad] swivel search step
+const double kMaxOutwardTurn = core::deg_to_rad(120.0);  // [rad]
+
 }  // namespace
 
 double ActorAnimation::max_grasp_error() const {
@@ -62,14 +65,49 @@ core::Result<Animation> animate(const planning::TimedPath& timed, const scenes::
       hand.error.assign(frames, 0.0);
       hand.beyond_limits.assign(frames, 0);
     }
-    for (int f = 0; f < frames; ++f) resolve_grasps(animation, cast, static_cast<int>(a), f);
+    for (int f = 0; f < frames; ++f) resolve_grasps(animation, cast, static_cast<int>(a), f, true);
     for (auto& hand : actor.hands)
       if (hand.holds) bridge_infeasible_runs(animation, cast, static_cast<int>(a), hand, 0, frames - 1);
   }
   return animation;
 }
 
-void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame) {
+namespace {
+
+// An elbow tucked in by the swivel's continuity can put the arm through the
+// belly when the object turns against the body; the elbow is then turned out,
+// to the nearest swivel either way that keeps the arm out of the body (the
+// hand stays on its grasp), so the next frame follows from there.
+void keep_arm_out_of_body(Animation& animation, const Cast& cast, int actor, int frame, HandTrack& hand) {
+  ActorAnimation& animated = animation.actors[actor];
+  const Actor& member = cast.actor(actor);
+  const kinematics::SkeletonArm& arm = *member.arm(hand.grasp.hand);
+  const BodyChain chain = hand.grasp.hand == scenes::Hand::kLeft ? BodyChain::kLeftArm : BodyChain::kRightArm;
+  const mocap::Skeleton& skeleton = animated.clip.skeleton;
+  const core::Transform palm = palm_world(animation.object[frame], hand.grasp);
+  std::vector<core::Transform> world;
+  auto overlap = [&](const mocap::Pose& pose) {
+    mocap::forward_kinematics(skeleton, pose, world);
+    return member.body().deepest_self_overlap(world, chain).first;
+  };
+  if (overlap(animated.clip.frames[frame]) <= kSelfContactTolerance) return;
+  for (int k = 1; k * kOutwardStep <= kMaxOutwardTurn; ++k) {
+    for (double sign : {1.0, -1.0}) {
+      mocap::Pose trial = animated.clip.frames[frame];
+      const kinematics::GraspResult result =
+          kinematics::solve_grasp(arm, skeleton, palm, hand.swivel[frame] + sign * k * kOutwardStep, trial);
+      if (result.status != kinematics::ArmIkStatus::kOk || overlap(trial) > kSelfContactTolerance) continue;
+      animated.clip.frames[frame] = trial;
+      hand.swivel[frame] = result.swivel;
+      hand.error[frame] = result.error;
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame, bool arms_out_of_body) {
   ActorAnimation& animated = animation.actors[actor];
   const Actor& member = cast.actor(actor);
   const mocap::Skeleton& skeleton = animated.clip.skeleton;
@@ -88,6 +126,8 @@ void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame
     hand.swivel[frame] = result.swivel;
     hand.error[frame] = result.error;
     hand.beyond_limits[frame] = result.status == kinematics::ArmIkStatus::kNoFeasibleSwivel;
+    if (arms_out_of_body && !hand.beyond_limits[frame])
+      keep_arm_out_of_body(animation, cast, actor, frame, hand);
   }
 }
 

@@ -26,8 +26,13 @@ core::Result<Animation> animate(const planning::TimedPath& timed, const scenes::
                                 const Cast& cast, core::StageContext& context);
 
 // Re-solves actor a's holding arms at frame f for the frame's current spine
-// (after tuning moved it), keeping each arm's swivel as close as possible.
-void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame);
+// (after tuning moved it), keeping each arm's swivel as close as possible;
+// with `arms_out_of_body`, an arm that would pass through the body's
+// capsules turns its elbow out to the nearest swivel that clears them (a
+// search of up to 240 IK solves: the manipulation stage's first pass, not
+// tuning's many trials, which check the body themselves).
+void resolve_grasps(Animation& animation, const Cast& cast, int actor, int frame,
+                    bool arms_out_of_body = false);
 
 // Re-solves the runs of frames within [first, last] on which `hand` of actor
 // a found no swivel within its joint limits, with the swivel going linearly

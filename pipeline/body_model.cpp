@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "scenes/collision_world.h"
+
 namespace eugene::pipeline {
 namespace {
 
@@ -67,7 +69,8 @@ const char* to_string(BodyChain chain) {
   return "?";
 }
 
-core::Result<BodyModel> BodyModel::fit(const mocap::Skeleton& skeleton, const mocap::JointRoles& roles) {
+core::Result<BodyModel> BodyModel::fit(const mocap::Skeleton& skeleton, const mocap::JointRoles& roles,
+                                       const mocap::Pose& standing) {
   const std::vector<Role> role = joint_roles(skeleton, roles);
   // Stature from the rest pose: the head (or its End Site) above the lowest foot joint.
   const std::vector<core::Transform> rest = mocap::forward_kinematics(skeleton, mocap::rest_pose(skeleton));
@@ -105,7 +108,49 @@ core::Result<BodyModel> BodyModel::fit(const mocap::Skeleton& skeleton, const mo
   }
   if (model.parts_.empty())
     return core::fail(core::ErrorCode::kBadInput, "body model: no bone longer than 1 cm");
+  const std::vector<core::Transform> stand = mocap::forward_kinematics(skeleton, standing);
+  const int n = static_cast<int>(model.parts_.size());
+  for (int a = 0; a < n; ++a) {
+    const BodyPart& arm = model.parts_[a];
+    if (arm.chain != BodyChain::kLeftArm && arm.chain != BodyChain::kRightArm) continue;
+    for (int b = 0; b < n; ++b) {
+      const BodyPart& other = model.parts_[b];
+      if (other.chain == arm.chain ||
+          (other.chain == BodyChain::kLeftArm && arm.chain == BodyChain::kRightArm))
+        continue;  // the same chain, or the pair of arms counted once (left first)
+      if (other.joint == skeleton.joints[arm.joint].parent) continue;  // the bone the arm hangs from
+      model.self_pairs_.push_back({a, b, 0.0});
+      model.self_pairs_.back().standing_overlap =
+          std::max(0.0, model.overlap(model.self_pairs_.back(), stand));
+    }
+  }
   return model;
+}
+
+double BodyModel::overlap(const SelfPair& pair, const std::vector<core::Transform>& joint_world) const {
+  const auto [a0, a1] = axis(pair.arm_part, joint_world);
+  const auto [b0, b1] = axis(pair.other_part, joint_world);
+  return parts_[pair.arm_part].radius + parts_[pair.other_part].radius -
+         scenes::segment_distance(a0, a1, b0, b1);
+}
+
+std::pair<double, int> BodyModel::deepest_self_overlap(const std::vector<core::Transform>& joint_world,
+                                                       std::optional<BodyChain> chain) const {
+  std::pair<double, int> deepest{0.0, -1};
+  for (int i = 0; i < static_cast<int>(self_pairs_.size()); ++i) {
+    const SelfPair& pair = self_pairs_[i];
+    const BodyChain arm = parts_[pair.arm_part].chain, other = parts_[pair.other_part].chain;
+    if (chain && arm != *chain && other != *chain) continue;
+    const double beyond = overlap(pair, joint_world) - pair.standing_overlap;
+    if (beyond > deepest.first) deepest = {beyond, i};
+  }
+  return deepest;
+}
+
+std::pair<core::Vec3, core::Vec3> BodyModel::axis(int part,
+                                                  const std::vector<core::Transform>& joint_world) const {
+  const BodyPart& p = parts_[part];
+  return {joint_world[p.joint] * p.from, joint_world[p.joint] * p.to};
 }
 
 scenes::Capsule BodyModel::capsule(int part) const {
@@ -121,6 +166,21 @@ core::Transform BodyModel::part_pose(int part, const std::vector<core::Transform
   pose.linear() = core::Quat::FromTwoVectors(core::Vec3::UnitZ(), b - a).toRotationMatrix();
   pose.translation() = 0.5 * (a + b);
   return pose;
+}
+
+SelfContact self_contact(const BodyModel& body, const mocap::Clip& clip) {
+  SelfContact figure;
+  std::vector<core::Transform> world;
+  for (int f = 0; f < static_cast<int>(clip.frames.size()); ++f) {
+    mocap::forward_kinematics(clip.skeleton, clip.frames[f], world);
+    const auto [overlap, pair] = body.deepest_self_overlap(world);
+    figure.frames_over += overlap > kSelfContactTolerance;
+    if (pair < 0 || overlap <= figure.max_overlap_m) continue;
+    const SelfPair& p = body.self_pairs()[pair];
+    figure.max_overlap_m = overlap, figure.worst_frame = f;
+    figure.worst_pair = body.parts()[p.arm_part].name + " in " + body.parts()[p.other_part].name;
+  }
+  return figure;
 }
 
 }  // namespace eugene::pipeline

@@ -41,7 +41,7 @@ core::Result<std::unique_ptr<HumanActor>> HumanActor::make(
     if (!arm) return std::unexpected(arm.error());
     arms[side == kinematics::ArmSide::kLeft ? 0 : 1] = std::move(*arm);
   }
-  auto body = BodyModel::fit(library->skeleton(), library->roles());
+  auto body = BodyModel::fit(library->skeleton(), library->roles(), pose);
   if (!body) return std::unexpected(body.error());
   return std::unique_ptr<HumanActor>(new HumanActor(std::move(library), std::move(planning),
                                                     std::move(arms[0]), std::move(arms[1]), std::move(*body),
@@ -69,6 +69,7 @@ ActorFigures HumanActor::figures(const ActorAnimation& animation,
   ActorFigures figures;
   figures.path = locomotion::path_error(animation.clip, roles, trajectory);
   figures.continuity = locomotion::continuity(animation.clip);
+  figures.self_contact = self_contact(body_, animation.clip);
   if (!animation.locomotion) return figures;
   const locomotion::LocomotionResult& walked = *animation.locomotion;
   const locomotion::JointContacts planted{walked.left_heel, walked.left_toe, walked.right_heel,

@@ -61,6 +61,17 @@ std::optional<std::string> ResidualChecker::collision(const Animation& animation
       return std::string(*hit);
     }
   }
+  // An arm through its own body is a residual collision too, cleared by the
+  // same arm tools; the torso is not bent for it.
+  if (chain == BodyChain::kSpineHead || chain == BodyChain::kLegs) return std::nullopt;
+  const auto [overlap, pair] = body.body.deepest_self_overlap(impl_->joint_world, chain);
+  if (overlap > kSelfContactTolerance) {
+    const SelfPair& p = body.body.self_pairs()[pair];
+    const BodyPart& arm = body.body.parts()[p.arm_part];
+    const BodyPart& other = body.body.parts()[p.other_part];
+    // Named from the tuned chain's side: the right arm hit by the left one is "own <left arm part>".
+    return "own " + (chain && arm.chain != *chain ? arm.name : other.name);
+  }
   return std::nullopt;
 }
 

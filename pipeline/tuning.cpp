@@ -113,7 +113,7 @@ class Tuner {
   }
 
   TuningAction reach(int actor, BodyChain chain, const Block& block, TuningReport& report) {
-    actor_ = actor;
+    actor_ = actor, chain_ = chain;
     TuningAction action{actor, chain, block.first, block.last, block.obstacle, "unsolved", 0.0};
     const int grow_step = std::max(1, blend_ / 3);
     for (int grow = 0; grow <= 3 * blend_; grow += grow_step) {
@@ -182,14 +182,16 @@ class Tuner {
     return h;
   }
 
-  // Whether frames [first, last] are clear for what tuning may change: every
-  // chain but the legs of the tuned actor, no new contact of another actor
-  // (its own blocks are solved in their turn), every hand on its grasp.
+  // Whether frames [first, last] are clear for what tuning may change: the
+  // tuned chain, no new contact of any other chain (its own blocks are solved
+  // in their turn: both arms in the belly are two blocks, neither of which
+  // could clear both), every hand on its grasp.
   bool clear(int first, int last, const Hits& before) {
     const Hits after = hits(first, last);
     for (int f = first; f <= last; ++f) {
       for (int a = 0; a < static_cast<int>(animation_.actors.size()); ++a) {
-        const unsigned allowed = a == actor_ ? 0u : before[f - first][a];
+        const unsigned tuned = a == actor_ ? 1u << static_cast<int>(chain_) : 0u;
+        const unsigned allowed = before[f - first][a] & ~tuned;
         if (after[f - first][a] & ~allowed) return false;
         for (const HandTrack& hand : animation_.actors[a].hands)
           if (hand.holds && hand.error[f] > kGraspTolerance) return false;
@@ -284,7 +286,7 @@ class Tuner {
   }
 
   TuningAction solve(int actor, BodyChain chain, const Block& block, TuningReport& report) {
-    actor_ = actor;
+    actor_ = actor, chain_ = chain;
     TuningAction action{actor, chain, block.first, block.last, block.obstacle, "unsolved", 0.0};
     // An earlier block's change may have cleared this one already.
     bool still = false;
@@ -470,7 +472,8 @@ class Tuner {
   core::Rng& rng_;
   const TuningSettings& settings_;
   int blend_;
-  int actor_ = 0;  // whose block is being solved
+  int actor_ = 0;                            // whose block is being solved
+  BodyChain chain_ = BodyChain::kSpineHead;  // and which of its chains
 };
 
 }  // namespace

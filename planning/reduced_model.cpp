@@ -9,6 +9,9 @@
 namespace eugene::planning {
 namespace {
 
+// [m] the shortest lever a hold's turn is measured on (a grasp at the object's centre).
+constexpr double kMinLever = 0.1;
+
 using core::Transform;
 using core::Vec3;
 using scenes::Shape;
@@ -68,6 +71,16 @@ Transform cylinder_pose(const Pose2& pose, double height) {
 std::string LinkBreak::describe(const scenes::Scene& scene) const {
   const std::string name =
       actor >= 0 && actor < static_cast<int>(scene.actors.size()) ? scene.actors[actor].name : "?";
+  if (drop > 0.0)
+    return "'" + name + "' holds the object " + std::to_string(drop) + " m lower than its hold allows";
+  if (shift > 0.0) {
+    return "'" + name + "' holds the object " + std::to_string(shift) +
+           " m further from its start hold than planning allows";
+  }
+  if (turn > 0.0) {
+    return "'" + name + "' holds the object turned " + std::to_string(core::rad_to_deg(turn)) +
+           " deg beyond its start hold";
+  }
   return "'" + name + "' " + (hand == scenes::Hand::kLeft ? "left" : "right") + " hand is " +
          std::to_string(-margin) + " m outside its reach";
 }
@@ -75,6 +88,9 @@ std::string LinkBreak::describe(const scenes::Scene& scene) const {
 std::string ModelSettings::validate() const {
   if (!(collision_margin >= 0 && collision_margin < 0.1)) return "collision_margin must be in [0, 0.1) m";
   if (!(max_tilt >= 0 && max_tilt <= core::kPi)) return "max_tilt must be in [0, pi]";
+  if (!(max_hold_turn > 0 && max_hold_turn <= core::kPi)) return "max_hold_turn must be in (0, pi]";
+  if (!(max_hold_shift >= 0)) return "max_hold_shift must be >= 0 m";
+  if (!(max_hold_drop >= 0)) return "max_hold_drop must be >= 0 m";
   return {};
 }
 
@@ -92,6 +108,10 @@ struct ReducedModel::Impl {
   scenes::CollisionWorld unsliced;
   std::vector<int> carriers;
   std::vector<char> is_carrier;
+  // Per actor, the object's yaw [rad] and horizontal position [m] relative
+  // to its base frame at the start: its rest hold.
+  std::vector<double> rest_hold_yaw;
+  std::vector<core::Vec2> rest_hold;
   Vec3 bounds_min, bounds_max;
   double object_radius = 0.0;
 };
@@ -166,6 +186,8 @@ core::Result<std::shared_ptr<const ReducedModel>> ReducedModel::make(const scene
                                           {},
                                           {},
                                           {},
+                                          {},
+                                          {},
                                           0.0});
 
   impl->is_carrier.assign(scene.actors.size(), 0);
@@ -175,8 +197,14 @@ core::Result<std::shared_ptr<const ReducedModel>> ReducedModel::make(const scene
     }
     impl->is_carrier[grasp.actor] = 1;
   }
+  const double object_yaw = yaw_of(core::Quat(scene.object.start.rotation()));
   for (int a = 0; a < static_cast<int>(scene.actors.size()); ++a) {
     if (impl->is_carrier[a]) impl->carriers.push_back(a);
+    const scenes::PlanarPose& base = scene.actors[a].start;
+    impl->rest_hold_yaw.push_back(core::wrap_angle(object_yaw - base.heading));
+    const Vec3 d = scene.object.start.translation() - Vec3(base.x, base.y, 0.0);
+    const double c = std::cos(base.heading), s = std::sin(base.heading);
+    impl->rest_hold.emplace_back(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
   }
 
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -235,6 +263,8 @@ bool ReducedModel::keep_horizontal() const { return impl_->scene.object.keep_hor
 int ReducedModel::actor_count() const { return static_cast<int>(impl_->scene.actors.size()); }
 double ReducedModel::object_radius() const { return impl_->object_radius; }
 const std::vector<int>& ReducedModel::carriers() const { return impl_->carriers; }
+const core::Vec2& ReducedModel::rest_hold(int actor) const { return impl_->rest_hold[actor]; }
+double ReducedModel::rest_hold_yaw(int actor) const { return impl_->rest_hold_yaw[actor]; }
 const Vec3& ReducedModel::bounds_min() const { return impl_->bounds_min; }
 const Vec3& ReducedModel::bounds_max() const { return impl_->bounds_max; }
 const scenes::CollisionWorld& ReducedModel::world() const { return impl_->world; }
@@ -321,6 +351,24 @@ std::optional<LinkBreak> ReducedModel::link_break(const Configuration& q) const 
     const Vec3 local(c * dx + s * dy, -s * dx + c * dy, palm.z());
     const double margin = impl_->reach[grasp.actor].hand(grasp.hand).margin(local);
     if (margin < 0 && (!worst || margin < worst->margin)) worst = LinkBreak{grasp.actor, grasp.hand, margin};
+    // The hold's turn as a distance: how far the palm would move turning back.
+    const double turn = std::abs(core::wrap_angle(yaw_of(q.object_rotation) - base.theta -
+                                                  impl_->rest_hold_yaw[grasp.actor])) -
+                        impl_->settings.max_hold_turn;
+    const Vec3 lever = grasp.frame.translation();
+    const double turn_margin = -turn * std::max(kMinLever, std::hypot(lever.x(), lever.y()));
+    if (turn > 0 && (!worst || turn_margin < worst->margin))
+      worst = LinkBreak{grasp.actor, grasp.hand, turn_margin, turn};
+    const double ox = q.object_position.x() - base.x, oy = q.object_position.y() - base.y;
+    const double shift = std::hypot(c * ox + s * oy - impl_->rest_hold[grasp.actor].x(),
+                                    -s * ox + c * oy - impl_->rest_hold[grasp.actor].y()) -
+                         impl_->settings.max_hold_shift;
+    if (shift > 0 && (!worst || -shift < worst->margin))
+      worst = LinkBreak{grasp.actor, grasp.hand, -shift, 0.0, shift};
+    const double drop =
+        impl_->scene.object.start.translation().z() - impl_->settings.max_hold_drop - q.object_position.z();
+    if (drop > 0 && (!worst || -drop < worst->margin))
+      worst = LinkBreak{grasp.actor, grasp.hand, -drop, 0.0, 0.0, drop};
   }
   return worst;
 }

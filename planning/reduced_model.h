@@ -39,6 +39,10 @@ struct LinkBreak {
   int actor = 0;
   scenes::Hand hand = scenes::Hand::kLeft;
   double margin = 0.0;  // [m] negative: how far outside the shell
+  // When the break is the hold leaving its rest: by how much the object is
+  // turned [rad], shifted or let down [m], relative to the actor, beyond
+  // ModelSettings::max_hold_turn, max_hold_shift or max_hold_drop.
+  double turn = 0.0, shift = 0.0, drop = 0.0;
   std::string describe(const scenes::Scene& scene) const;
 };
 
@@ -48,6 +52,18 @@ struct ModelSettings {
   double collision_margin = 0.005;
   // [rad] 6-DOF objects are sampled within this tilt of their start attitude.
   double max_tilt = 0.5;
+  // [rad] a carrier holds the object turned at most this much (about the
+  // vertical) from how it holds it at the start, its rest hold: a tray
+  // swung round in front of the body puts a forearm through the belly.
+  double max_hold_turn = core::deg_to_rad(25.0);
+  // [m] and holds it at most this far, horizontally, from where it holds it
+  // at the start, in the carrier's frame (heights are free: obstacles are
+  // passed over).
+  double max_hold_shift = 0.10;
+  // [m] and no lower than this below the height it has at the start (a
+  // tray let down to the hips puts the forearms through them); raising it
+  // over obstacles is the shells' business.
+  double max_hold_drop = 0.10;
   std::string validate() const;
 };
 
@@ -77,6 +93,11 @@ class ReducedModel {
   double object_radius() const;
   // The actors holding the object (an actor with at least one grasp).
   const std::vector<int>& carriers() const;
+  // Actor a's rest hold: the object's horizontal position [m] and yaw [rad]
+  // in a's base frame at the start, which it keeps within
+  // ModelSettings::max_hold_shift and max_hold_turn.
+  const core::Vec2& rest_hold(int actor) const;
+  double rest_hold_yaw(int actor) const;
   // [m, world] axis-aligned box of the environment (and every start and goal),
   // where samples are drawn.
   const core::Vec3& bounds_min() const;

@@ -131,7 +131,9 @@ std::uint64_t roadmap_key(const ReducedModel& model, const LearnSettings& settin
     put_transform(w, grasp.frame);
   }
   for (const ReachModel& reach : model.reach()) put_shell(w, reach.left), put_shell(w, reach.right);
-  w.f64(model.settings().collision_margin), w.f64(model.settings().max_tilt);
+  w.f64(model.settings().collision_margin), w.f64(model.settings().max_tilt),
+      w.f64(model.settings().max_hold_turn), w.f64(model.settings().max_hold_shift),
+      w.f64(model.settings().max_hold_drop);
   w.u32(static_cast<std::uint32_t>(settings.stop_after)),
       w.u32(static_cast<std::uint32_t>(settings.max_nodes));
   w.u32(static_cast<std::uint32_t>(settings.links_per_component));

@@ -10,7 +10,6 @@ namespace {
 using core::Quat;
 using core::Vec3;
 
-constexpr int kPalmTries = 16;                // rejection draws of a palm position inside one shell
 constexpr int kBridgeTries = 20;              // bridge segments tried per gap sample
 constexpr double kBridgeReach = 0.5;          // [m] a gap is at most 2 (radius + this) wide
 constexpr double kBridgeHeadingSpread = 0.3;  // [rad] around the gap's direction
@@ -24,16 +23,6 @@ Quat draw_rotation(const ReducedModel& model, const Quat& start_tilt, core::Rng&
   if (axis.norm() < 1e-9) axis = Vec3::UnitZ();
   const Quat tilt(Eigen::AngleAxisd(rng.uniform(0.0, model.settings().max_tilt), axis.normalized()));
   return (yaw * tilt * start_tilt).normalized();
-}
-
-// A palm position [m, base frame] inside the shell at the given height, or nullopt.
-std::optional<Vec3> draw_palm(const HandShell& shell, double z, core::Rng& rng) {
-  for (int i = 0; i < kPalmTries; ++i) {
-    const Vec3 palm(rng.uniform(shell.min_forward, shell.shoulder.x() + shell.r_max),
-                    rng.uniform(shell.shoulder.y() - shell.r_max, shell.shoulder.y() + shell.r_max), z);
-    if (shell.contains(palm)) return palm;
-  }
-  return std::nullopt;
 }
 
 }  // namespace
@@ -115,16 +104,28 @@ std::optional<Configuration> sample_linked(ModelData& data, const SamplerSetting
   const Quat start_tilt = (yaw_rotation(-start_yaw) * start.object_rotation).normalized();
   const Vec3& lo = model.bounds_min();
   const Vec3& hi = model.bounds_max();
-  const auto relative_heading = [&](int a) { return start.actors[a].theta - start_yaw; };
-  const auto spread = [&] { return rng.uniform(-settings.heading_spread, settings.heading_spread); };
+  const auto relative_heading = [&](int a) { return -model.rest_hold_yaw(a); };
+  // [m] the lowest a carried object is held (and its palms, per grasp).
+  const double lowest_object = start.object_position.z() - model.settings().max_hold_drop;
+  const auto lowest_palm = [&](const scenes::Grasp& grasp) {
+    return lowest_object + (start.object_rotation * grasp.frame.translation()).z();
+  };
+  // Within the turn a carrier may hold the object at (the shared offset and
+  // a carrier's own, below, add up to 1.25 times this).
+  const double heading_spread = std::min(settings.heading_spread, model.settings().max_hold_turn / 1.25);
+  const auto spread = [&] { return rng.uniform(-heading_spread, heading_spread); };
+  // The object [m, base frame of carrier a] near its rest hold.
+  const auto held_at = [&](int a) {
+    const double r = model.settings().max_hold_shift * std::sqrt(rng.uniform());
+    const double angle = rng.uniform(-core::kPi, core::kPi);
+    return core::Vec2(model.rest_hold(a) + r * core::Vec2(std::cos(angle), std::sin(angle)));
+  };
   // Several carriers walk side by side: their headings relative to the
   // object share one offset and each departs from it by at most a quarter
   // of the spread (independent offsets put porters at angles to each other
   // that local paths rarely join).
   const bool several = model.carriers().size() > 1;
-  const auto own_offset = [&] {
-    return rng.uniform(-settings.heading_spread / 4, settings.heading_spread / 4);
-  };
+  const auto own_offset = [&] { return rng.uniform(-heading_spread / 4, heading_spread / 4); };
 
   for (int attempt = 0; attempt < settings.attempts; ++attempt) {
     Configuration q;
@@ -136,8 +137,9 @@ std::optional<Configuration> sample_linked(ModelData& data, const SamplerSetting
       const auto base = bridge_pose(data, anchored, lo, hi, rng);
       if (!base) continue;
       q.actors[anchored] = *base;
-      // The object follows the anchored carrier: its yaw from the start's
-      // relative heading, its position from a palm drawn inside the shell.
+      // The object follows the anchored carrier: its yaw and horizontal
+      // position near the rest hold, its height from a palm height drawn
+      // inside the shell.
       const double offset = spread();
       shared = -offset;
       const Quat yaw = yaw_rotation(base->theta - relative_heading(anchored) + offset);
@@ -150,12 +152,10 @@ std::optional<Configuration> sample_linked(ModelData& data, const SamplerSetting
       const auto grasp = std::find_if(scene.object.grasps.begin(), scene.object.grasps.end(),
                                       [&](const scenes::Grasp& g) { return g.actor == anchored; });
       const HandShell& shell = model.reach()[anchored].hand(grasp->hand);
-      const auto palm = draw_palm(shell, rng.uniform(shell.z_min, shell.z_max), rng);
-      if (!palm) continue;
-      const double c = std::cos(base->theta), s = std::sin(base->theta);
-      const Vec3 palm_world(base->x + c * palm->x() - s * palm->y(), base->y + s * palm->x() + c * palm->y(),
-                            palm->z());
-      q.object_position = palm_world - q.object_rotation * grasp->frame.translation();
+      const core::Vec2 held = Eigen::Rotation2Dd(base->theta) * held_at(anchored);
+      const double palm_z = rng.uniform(std::max(shell.z_min, lowest_palm(*grasp)), shell.z_max);
+      q.object_position = Vec3(base->x + held.x(), base->y + held.y(),
+                               palm_z - (q.object_rotation * grasp->frame.translation()).z());
     } else {
       q.object_rotation = draw_rotation(model, start_tilt, rng);
       double z_lo = -std::numeric_limits<double>::infinity(), z_hi = std::numeric_limits<double>::infinity();
@@ -165,6 +165,7 @@ std::optional<Configuration> sample_linked(ModelData& data, const SamplerSetting
         z_lo = std::max(z_lo, shell.z_min - dz);
         z_hi = std::min(z_hi, shell.z_max - dz);
       }
+      if (!scene.object.grasps.empty()) z_lo = std::max(z_lo, lowest_object);
       if (scene.object.grasps.empty()) z_lo = lo.z(), z_hi = hi.z();
       if (!(z_lo < z_hi)) continue;
       q.object_position =
@@ -173,8 +174,7 @@ std::optional<Configuration> sample_linked(ModelData& data, const SamplerSetting
     const double yaw = yaw_of(q.object_rotation);
     if (several && anchored < 0) shared = spread();
 
-    bool placed = true;
-    for (int a = 0; a < static_cast<int>(scene.actors.size()) && placed; ++a) {
+    for (int a = 0; a < static_cast<int>(scene.actors.size()); ++a) {
       if (a == anchored) continue;
       const auto grasp = std::find_if(scene.object.grasps.begin(), scene.object.grasps.end(),
                                       [&](const scenes::Grasp& g) { return g.actor == a; });
@@ -186,21 +186,13 @@ std::optional<Configuration> sample_linked(ModelData& data, const SamplerSetting
         continue;
       }
       // The heading it had relative to the object at the start faces its
-      // grasp points; the palm is then placed inside its shell and the base
-      // follows from it.
+      // grasp points; the base then holds the object near its rest hold.
       const double theta =
           core::wrap_angle(yaw + relative_heading(a) + (several ? shared + own_offset() : spread()));
-      const Vec3 palm_world = q.object_position + q.object_rotation * grasp->frame.translation();
-      const auto palm = draw_palm(model.reach()[a].hand(grasp->hand), palm_world.z(), rng);
-      if (!palm) {
-        placed = false;
-        break;
-      }
-      const double c = std::cos(theta), s = std::sin(theta);
-      q.actors[a] = Pose2{palm_world.x() - (c * palm->x() - s * palm->y()),
-                          palm_world.y() - (s * palm->x() + c * palm->y()), theta};
+      const core::Vec2 held = Eigen::Rotation2Dd(theta) * held_at(a);
+      q.actors[a] = Pose2{q.object_position.x() - held.x(), q.object_position.y() - held.y(), theta};
     }
-    if (!placed || model.link_break(q)) continue;
+    if (model.link_break(q)) continue;
     return q;
   }
   return std::nullopt;

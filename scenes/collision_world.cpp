@@ -14,6 +14,7 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/primitive_shape_algorithm/capsule_capsule.h>
 #include <fcl/narrowphase/distance.h>
 
 namespace eugene::scenes {
@@ -255,6 +256,13 @@ double distance(Probe& a, const core::Transform& pose_a, Probe& b, const core::T
   fcl::DistanceResultd result;
   fcl::distance(&a.impl_->object, &b.impl_->object, distance_request(), result);  // placed by collide()
   return std::max(0.0, result.min_distance);
+}
+
+double segment_distance(const core::Vec3& a0, const core::Vec3& a1, const core::Vec3& b0,
+                        const core::Vec3& b1) {
+  double s = 0.0, t = 0.0;
+  fcl::Vector3d on_a, on_b;
+  return std::sqrt(fcl::detail::closestPtSegmentSegment<double>(a0, a1, b0, b1, &s, &t, &on_a, &on_b));
 }
 
 }  // namespace eugene::scenes

@@ -92,4 +92,10 @@ bool collide(Probe& a, const core::Transform& pose_a, Probe& b, const core::Tran
 // Distance [m] between them, 0 when touching or penetrating (as in Clearance).
 double distance(Probe& a, const core::Transform& pose_a, Probe& b, const core::Transform& pose_b);
 
+// Distance [m] between the segments a0–a1 and b0–b1 [m, any one frame]
+// (FCL's closed form for capsule axes): two capsules on them overlap by
+// their radii's sum less this.
+double segment_distance(const core::Vec3& a0, const core::Vec3& a1, const core::Vec3& b0,
+                        const core::Vec3& b1);
+
 }  // namespace eugene::scenes

@@ -60,8 +60,8 @@ object:
     - {name: bottle, cylinder: {radius: 0.04, height: 0.3}, pose: {position: [0.05, 0, 0.158]}}
     - {name: glass_left, cylinder: {radius: 0.03, height: 0.1}, pose: {position: [-0.08, 0.08, 0.058]}}
     - {name: glass_right, cylinder: {radius: 0.03, height: 0.1}, pose: {position: [-0.08, -0.08, 0.058]}}
-  start: {position: [-2.05, 1.75, 1.0]}
-  goal: {position: [2.2, -1.0, 1.0], rpy: [0, 0, -90]}
+  start: {position: [-1.98, 1.75, 1.0]}
+  goal: {position: [2.2, -1.07, 1.0], rpy: [0, 0, -90]}
   constraints: [keep_horizontal]
   grasps:
     # Palm frames: x along the fingers, z out of the palm toward the tray.

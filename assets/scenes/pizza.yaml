@@ -49,7 +49,7 @@ object:
   parts:
     - {name: box_bottom, box: {size: [0.4, 0.4, 0.05]}}
     - {name: box_top, box: {size: [0.4, 0.4, 0.05]}, pose: {position: [0, 0, 0.05]}}
-  start: {position: [-3.27, -0.41, 1.0], rpy: [0, 0, 30]}
+  start: {position: [-3.30, -0.43, 1.0], rpy: [0, 0, 30]}
   goal: {position: [3.68, -0.3, 1.0]}
   constraints: [keep_horizontal]
   grasps:

@@ -5,6 +5,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "mocap/bvh.h"
@@ -146,6 +148,21 @@ TEST(Animate, AnObjectOutOfReachIsRefusedAtLoadWithItsLine) {
   EXPECT_NE(run.err.find(scene.string() + ":"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("object: start: 'waiter' left hand is"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("outside its reach"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+// The goal is also held near the rest hold the start sets: a tray that must
+// end turned a quarter turn against its carrier cannot be planned.
+TEST(Animate, AGoalTurnedAgainstItsCarrierIsRefusedAtLoadWithItsLine) {
+  const std::string yaml = replaced(testing::narrow_doors_yaml(1), "goal: {position: [4.7, 0, 1.0]}",
+                                    "goal: {position: [4.7, 0, 1.0], rpy: [0, 0, 90]}");
+  const fs::path scene = write_scene(yaml, "hold_turn");
+  const fs::path dir = testing::temp_dir("animate_hold_turn") / "out";
+  const auto run = eugene("animate " + quoted(scene) + " -o " + quoted(dir) + " --quiet", "hold_turn");
+  EXPECT_EQ(run.status, 65);
+  EXPECT_NE(run.err.find(scene.string() + ":"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("object: goal: 'waiter' holds the object turned 65"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_FALSE(fs::exists(dir));
 }
 

@@ -69,10 +69,9 @@ TEST_P(BuiltinSceneGolden, FramesMatchTheirGoldens) {
   const auto run = eugene("animate " + name + " -o " + quoted(dir / "run") + " --quiet --time-budget 600",
                           "golden_run_" + name);
   ASSERT_EQ(run.status, 0) << run.err;
-  const auto render =
-      eugene("render " + quoted(dir / "run") + " --frames " + g.frames +
-                 " --size 320x240 --camera overview -o " + quoted(dir / "frames"),
-             "golden_render_" + name);
+  const auto render = eugene("render " + quoted(dir / "run") + " --frames " + g.frames +
+                                 " --size 320x240 --camera overview -o " + quoted(dir / "frames"),
+                             "golden_render_" + name);
   ASSERT_EQ(render.status, 0) << render.err;
   const char* update = std::getenv("EUGENE_UPDATE_GOLDENS");
   const fs::path hashes = testing::source_dir() / "tests" / "golden" / (name + "_outputs.txt");
@@ -80,7 +79,8 @@ TEST_P(BuiltinSceneGolden, FramesMatchTheirGoldens) {
   if (update && std::string(update) == "1") {
     std::ofstream(hashes, std::ios::binary) << hashed;
   } else {
-    EXPECT_EQ(hashed, testing::slurp(hashes)) << "outputs differ from " << hashes << " (run in " << dir << ")";
+    EXPECT_EQ(hashed, testing::slurp(hashes))
+        << "outputs differ from " << hashes << " (run in " << dir << ")";
   }
   for (const auto& entry : fs::directory_iterator(dir / "frames")) {
     const fs::path golden =
@@ -100,7 +100,7 @@ TEST_P(BuiltinSceneGolden, FramesMatchTheirGoldens) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Thesis, BuiltinSceneGolden,
-                         ::testing::Values(Golden{"mariachi", "0,108,216"}, Golden{"pizza", "0,140,279"},
+                         ::testing::Values(Golden{"mariachi", "0,108,216"}, Golden{"pizza", "0,140,252"},
                                            Golden{"columns", "0,200,254"}, Golden{"factory", "0,150,293"}),
                          [](const auto& param_info) { return std::string(param_info.param.scene); });
 

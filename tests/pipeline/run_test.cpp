@@ -60,7 +60,8 @@ struct Case {
 class BuiltinScene : public ::testing::TestWithParam<Case> {};
 
 // Each built-in scene ends with zero residual collisions by an independent
-// dense pass, every hand on its grasp frame in position and orientation,
+// dense pass (the environment and the arms against the body), every hand on
+// its grasp frame in position and orientation,
 // no pops beyond the walk's own, and the tuning path it was built to show.
 TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
   const Case c = GetParam();
@@ -97,6 +98,10 @@ TEST_P(BuiltinScene, EndsCollisionFreeWithHandsOnTheObject) {
             << "actor " << a << " frame " << f;
       }
     }
+    // No arm through the body (the body model's capsules, DESIGN §5 self-penetration).
+    const SelfContact self = self_contact(member.body(), actor.clip);
+    EXPECT_EQ(self.frames_over, 0) << "actor " << a << ": " << self.worst_pair << " by "
+                                   << 1000.0 * self.max_overlap_m << " mm at frame " << self.worst_frame;
     const locomotion::Continuity jumps = locomotion::continuity(actor.clip);
     const locomotion::Continuity walking = locomotion::continuity(actor.locomotion->clip);
     std::printf(

@@ -120,5 +120,52 @@ TEST(Reach, SamplesAreLinkedByConstruction) {
   EXPECT_GE(drawn, 190);  // the link is built, not rejected into
 }
 
+// Carriers keep the object near their rest hold, the one they have at the
+// start: turned, shifted or let down too far relative to them, the link
+// breaks and says which.
+TEST(Reach, TheHoldStaysNearHowTheCarriersHoldTheObjectAtTheStart) {
+  const auto scene = testing::load_test_scene(testing::two_porters_yaml(4), "reach_hold");
+  // Narrow limits, so that the plate turned or moved beyond them is still
+  // within both porters' reach shells: the hold is what breaks.
+  ModelSettings narrow;
+  narrow.max_hold_turn = 0.05, narrow.max_hold_shift = 0.02, narrow.max_hold_drop = 0.02;
+  auto made = ReducedModel::make(scene, std::vector<ReachModel>(2, ReachModel::human_default()), narrow);
+  ASSERT_TRUE(made) << made.error().what();
+  const auto& model = *made;
+  const ModelSettings& limits = model->settings();
+  Configuration q = model->start();
+  ASSERT_FALSE(model->link_break(q));
+
+  Configuration turned = q;
+  turned.object_rotation =
+      (core::Quat(Eigen::AngleAxisd(limits.max_hold_turn + 0.02, Vec3::UnitZ())) * q.object_rotation)
+          .normalized();
+  const auto turn = model->link_break(turned);
+  ASSERT_TRUE(turn);
+  EXPECT_NEAR(turn->turn, 0.02, 1e-9);
+  EXPECT_NE(turn->describe(scene).find("turned"), std::string::npos) << turn->describe(scene);
+
+  Configuration shifted = q;
+  shifted.object_position.x() += limits.max_hold_shift + 0.01;  // along both porters
+  const auto shift = model->link_break(shifted);
+  ASSERT_TRUE(shift);
+  EXPECT_GT(shift->shift, 0.0);
+
+  Configuration dropped = q;
+  dropped.object_position.z() -= limits.max_hold_drop + 0.01;
+  const auto drop = model->link_break(dropped);
+  ASSERT_TRUE(drop);
+  EXPECT_NEAR(drop->drop, 0.01, 1e-9);
+  EXPECT_NE(drop->describe(scene).find("lower"), std::string::npos) << drop->describe(scene);
+
+  // Within the band nothing breaks: a little turned, shifted and lowered.
+  Configuration near = q;
+  near.object_rotation =
+      (core::Quat(Eigen::AngleAxisd(0.5 * limits.max_hold_turn, Vec3::UnitZ())) * q.object_rotation)
+          .normalized();
+  near.object_position.z() -= 0.5 * limits.max_hold_drop;
+  EXPECT_FALSE(model->link_break(near)) << model->link_break(near)->describe(scene);
+}
+
 }  // namespace
 }  // namespace eugene::planning

@@ -298,5 +298,22 @@ TEST(CollisionWorld, ConcurrentQueriesGiveTheSingleThreadedAnswers) {
   for (int t = 0; t < kThreads; ++t) EXPECT_TRUE(got[t] == expected) << "thread " << t;
 }
 
+// The distance between two segments, which turns two capsules' radii into
+// an overlap: crossing at right angles, parallel side by side, end to end
+// on one line, and one through the other.
+TEST(SegmentDistance, IsTheClosestApproachOfTheTwoAxes) {
+  const core::Vec3 o = core::Vec3::Zero();
+  EXPECT_NEAR(segment_distance(core::Vec3(-1, 0, 0), core::Vec3(1, 0, 0), core::Vec3(0, -1, 0.3),
+                               core::Vec3(0, 1, 0.3)),
+              0.3, 1e-12);
+  EXPECT_NEAR(segment_distance(o, core::Vec3(0, 0, 1), core::Vec3(0.2, 0, 0.5), core::Vec3(0.2, 0, 3)), 0.2,
+              1e-12);
+  EXPECT_NEAR(segment_distance(o, core::Vec3(1, 0, 0), core::Vec3(1.5, 0, 0), core::Vec3(2, 0, 0)), 0.5,
+              1e-12);
+  EXPECT_NEAR(
+      segment_distance(core::Vec3(-1, 0, 0), core::Vec3(1, 0, 0), core::Vec3(0, 0, -1), core::Vec3(0, 0, 1)),
+      0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace eugene::scenes
