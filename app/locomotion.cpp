@@ -18,6 +18,7 @@
 #include "locomotion/path_spec.h"
 #include "locomotion/quality.h"
 #include "mocap/bvh.h"
+#include "pipeline/body_model.h"
 
 namespace eugene::app {
 
@@ -87,6 +88,11 @@ core::Result<int> run_locomotion(const Argv& argv) {
   const locomotion::FloorSlide slide = locomotion::floor_slide(result->clip, roles);
   const locomotion::RestPoses rest = locomotion::rest_poses(result->clip, roles, *trajectory);
   const std::string warning = locomotion::hull_coverage_warning(report);
+  auto standing = locomotion::standing_skeleton_pose(*library, fps);
+  if (!standing) return std::unexpected(standing.error());
+  auto body = pipeline::BodyModel::fit(library->skeleton(), roles, *standing);
+  if (!body) return std::unexpected(body.error());
+  const pipeline::SelfContact self = pipeline::self_contact(*body, result->clip);
 
   // The report is written before the clip so that a failure leaves neither.
   nlohmann::ordered_json json = {
@@ -106,6 +112,7 @@ core::Result<int> run_locomotion(const Argv& argv) {
       {"walking", jobs::gait_json(gait, source_gait)},
       {"floor_slide", jobs::floor_slide_json(slide, result->clip.skeleton)},
       {"rest_poses", jobs::rest_json(rest)},
+      {"self_penetration", jobs::self_penetration_json(self)},
       {"warnings", warning.empty() ? nlohmann::json::array() : nlohmann::json::array({warning})},
       {"play_rate", {{"min", report.min_play_rate}, {"max", report.max_play_rate}}},
       {"play_rate_clamped_frames", report.play_rate_clamped_frames},

@@ -38,6 +38,13 @@ nlohmann::ordered_json rest_json(const locomotion::RestPoses& rest) {
           {"feet_apart_m", {{"min", rest.min_feet_apart_m}, {"max", rest.max_feet_apart_m}}}};
 }
 
+nlohmann::ordered_json self_penetration_json(const pipeline::SelfContact& self) {
+  return {{"frames_over_5mm", self.frames_over},
+          {"max_mm", 1000.0 * self.max_overlap_m},
+          {"worst_frame", self.worst_frame},
+          {"worst_pair", self.worst_pair}};
+}
+
 namespace {
 
 nlohmann::ordered_json quality_json(const pipeline::ActorAnimation& actor,
@@ -58,11 +65,7 @@ nlohmann::ordered_json quality_json(const pipeline::ActorAnimation& actor,
       {"max_angular_speed_rad_s", jumps.max_angular_speed},
       {"worst_joint", jumps.worst_joint >= 0 ? actor.clip.skeleton.joints[jumps.worst_joint].name : ""},
       {"worst_frame", jumps.worst_frame}};
-  const pipeline::SelfContact& self = figures.self_contact;
-  json["self_penetration"] = {{"frames_over_5mm", self.frames_over},
-                              {"max_mm", 1000.0 * self.max_overlap_m},
-                              {"worst_frame", self.worst_frame},
-                              {"worst_pair", self.worst_pair}};
+  json["self_penetration"] = self_penetration_json(figures.self_contact);
   json["grasp_error_mm"] = 1000.0 * actor.max_grasp_error();
   json["arm_frames_beyond_joint_limits"] = {{"left", actor.hands[0].frames_beyond_limits()},
                                             {"right", actor.hands[1].frames_beyond_limits()}};

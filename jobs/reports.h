@@ -21,6 +21,8 @@ nlohmann::ordered_json gait_json(const locomotion::GaitShape& output, const loco
 nlohmann::ordered_json floor_slide_json(const locomotion::FloorSlide& slide, const mocap::Skeleton& skeleton);
 // The standing frames' figures (feet flat, feet apart).
 nlohmann::ordered_json rest_json(const locomotion::RestPoses& rest);
+// The arms against the rest of the body (pipeline/body_model.h).
+nlohmann::ordered_json self_penetration_json(const pipeline::SelfContact& self);
 
 // The plan: path, roadmap, stage timings [s] (the context's rows) and, when
 // timed, the trajectory per frame.

@@ -317,4 +317,13 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
   return result;
 }
 
+core::Result<mocap::Pose> standing_skeleton_pose(const MotionLibrary& library, double fps) {
+  Trajectory still;
+  still.fps = fps;
+  still.samples.resize(2);
+  auto standing = animate_locomotion(still, library);
+  if (!standing) return std::unexpected(standing.error());
+  return standing->clip.frames.front();
+}
+
 }  // namespace eugene::locomotion

@@ -116,4 +116,10 @@ struct LocomotionResult {
 core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, const MotionLibrary& library,
                                                   const LocomotionSettings& settings = {});
 
+// The controller's standing pose as a pose of the library's skeleton (a
+// walker at rest), which every library has, unlike a standing rest pose in
+// its files: what arms, reach and body are measured on. The first frame of
+// a walker held still at `fps` [frames/s].
+core::Result<mocap::Pose> standing_skeleton_pose(const MotionLibrary& library, double fps = 30.0);
+
 }  // namespace eugene::locomotion

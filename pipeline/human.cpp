@@ -22,12 +22,9 @@ core::Result<std::unique_ptr<HumanActor>> HumanActor::make(
     std::shared_ptr<const locomotion::MotionLibrary> library, double fps, double gait_phase) {
   // Measured on the controller's own standing pose, which every library
   // has, rather than the file's rest pose, which need not be a person standing.
-  locomotion::Trajectory still;
-  still.fps = fps;
-  still.samples.resize(2);
-  auto standing = locomotion::animate_locomotion(still, *library);
+  auto standing = locomotion::standing_skeleton_pose(*library, fps);
   if (!standing) return std::unexpected(standing.error());
-  const mocap::Pose& pose = standing->clip.frames.front();
+  const mocap::Pose& pose = *standing;
   ActorPlanning planning;
   auto reach = planning::ReachModel::from_skeleton(library->skeleton(), library->roles(), &pose);
   if (!reach) return std::unexpected(reach.error());

@@ -65,6 +65,8 @@ TEST(LocomotionCli, FollowsAPathSpecAndWritesTheClipAndItsFigures) {
               walking["pelvis_height_median_m"]["source"].get<double>(), 0.026);
   EXPECT_GT(figures["floor_slide"]["runs"].get<int>(), 0);
   EXPECT_GT(figures["rest_poses"]["frames"].get<int>(), 0);
+  // The project's walk swings its arms clear of its body.
+  EXPECT_EQ(figures["self_penetration"]["frames_over_5mm"].get<int>(), 0);
   EXPECT_TRUE(figures["warnings"].empty());
 }
 
