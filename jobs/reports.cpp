@@ -1,5 +1,7 @@
 #include "jobs/reports.h"
 
+#include "pipeline/object_hold.h"
+
 namespace eugene::jobs {
 namespace {
 
@@ -168,6 +170,14 @@ nlohmann::ordered_json report_json(const SceneJob& job, const pipeline::RunResul
       const pipeline::ActorAnimation& actor = run.animation.actors[a];
       entry["quality"] =
           quality_json(actor, job.cast.actor(static_cast<int>(a)).figures(actor, run.timed.actors[a]));
+      if (actor.hands[0].holds || actor.hands[1].holds) {
+        const pipeline::ObjectHold hold =
+            pipeline::object_hold(run.animation, run.timed, job.scene, static_cast<int>(a));
+        entry["quality"]["object_hold"] = {
+            {"frames_off_rest", hold.frames_off_rest}, {"runs_off_rest", hold.runs_off_rest},
+            {"max_shift_m", hold.max_shift_m},         {"max_rise_m", hold.max_rise_m},
+            {"max_drop_m", hold.max_drop_m},           {"max_turn_deg", hold.max_turn_deg}};
+      }
       actors.push_back(entry);
     }
   }
