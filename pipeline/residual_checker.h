@@ -28,7 +28,9 @@ class ResidualChecker {
   ~ResidualChecker();
 
   // The first environment body that a part of `chain` (or any chain, when
-  // nullopt) of actor `actor` touches at frame `frame`, or nullopt.
+  // nullopt) of actor `actor` touches at frame `frame`, or, for an arm (or
+  // nullopt), "own <part>" when the arm enters its own body by more than
+  // kSelfContactTolerance; nullopt when neither.
   std::optional<std::string> collision(const Animation& animation, int actor, int frame,
                                        std::optional<BodyChain> chain = std::nullopt);
   // True when the object at `pose` [world] touches nothing and every grasp
@@ -42,8 +44,9 @@ class ResidualChecker {
   std::unique_ptr<Impl> impl_;
 };
 
-// Frames [0, n) where any actor's body touches the environment: the
-// independent dense pass of the result (no margin, every part, every frame).
+// Frames [0, n) where any actor's body touches the environment or an arm
+// its own body: the independent dense pass of the result (no margin, every
+// part, every frame).
 int count_colliding_frames(const Animation& animation, ResidualChecker& checker);
 
 }  // namespace eugene::pipeline

@@ -1,9 +1,9 @@
 #pragma once
 // Tuning (thesis 4.3.3.3, Algorithm 4.1's TuneAnimation): the full body of
-// every actor (BodyModel capsules) is checked against the environment at
-// every frame; colliding frames are grouped into blocks per kinematic chain
-// and each block is solved by the cheapest change that clears it, blended in
-// and out over `blend` seconds so the motion stays smooth:
+// every actor (BodyModel capsules) is checked against the environment, and
+// its arms against the rest of it (BodyModel::self_pairs), at every frame; colliding frames are grouped into
+// blocks per kinematic chain and each block is solved by the cheapest change that clears it, blended in and
+// out over `blend` seconds so the motion stays smooth:
 //  - an arm holding the object: another swivel angle (the hand stays on its
 //    grasp frame); if none clears, the object pose is re-sampled nearby
 //    within the carriers' reach (RLG style) and the arms re-solved;
@@ -55,7 +55,9 @@ struct TuningAction {
 };
 
 struct TuningReport {
-  int colliding_frames_before = 0;  // frames where any body part of any actor touches the environment
+  // Frames where any body part of any actor touches the environment, or an
+  // arm enters its own body by more than kSelfContactTolerance.
+  int colliding_frames_before = 0;
   int colliding_frames_after = 0;
   std::vector<TuningAction> actions;
   std::vector<int> unsolved_pieces;  // planning::PlannedPath piece indices of unsolved blocks (for recovery)

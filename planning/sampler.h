@@ -20,7 +20,9 @@ struct SamplerSettings {
   // [rad] a carrier's heading is drawn within ± this of the heading it has
   // relative to the object at the start (facing its grasp points); several
   // carriers share one such offset, each departing from it by ± a quarter
-  // more (so within ± 1.25 times this in all).
+  // more (so within ± 1.25 times this in all). Never wider than the model's
+  // rest hold allows (ModelSettings::max_hold_turn / 1.25); the object is
+  // placed within max_hold_shift of each carrier's rest hold.
   double heading_spread = 0.6;
   int attempts = 100;  // constructions tried per draw before giving up
   // Fraction of draws that first put a carrier in a narrow gap of the
