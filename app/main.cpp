@@ -103,7 +103,7 @@ const Command kCommands[] = {
     {{"render"},
      eugene::app::run_render,
      R"(  render INPUT --frames LIST|all --size WxH -o DIR [--camera NAME [--scene SCENE]
-         | --eye x,y,z --target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4]
+         | --eye x,y,z --target x,y,z [--fov DEG]] [--fps N] [--video OUT.mp4 | --contact-sheet]
         Frames of an exported scene (INPUT: a .glb/.gltf, or an animate DIR
         holding scene.glb) drawn offscreen with OpenGL over EGL (Mesa llvmpipe
         without a GPU) as DIR/frame_0000.png ...; LIST is frames and ranges,
@@ -111,7 +111,10 @@ const Command kCommands[] = {
         writes the scene's cameras into scene.glb) or, with --scene, of that
         scene file, the given eye and target [m, world, Z up], or (default,
         --camera auto) framed around everything drawn. --video also writes an MP4 (mp4v) through
-        OpenCV. The same input gives byte-identical PNGs.
+        OpenCV. --contact-sheet writes one PNG to -o instead: a row per frame
+        of close-ups per actor, the body from the hips up (hands, elbows) and
+        the feet, each WxH, seen from the camera's side. The same input gives
+        byte-identical PNGs.
 )"},
     {{"compare"},
      eugene::app::run_compare,

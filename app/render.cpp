@@ -11,6 +11,7 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "jobs/builtin_scenes.h"
+#include "render/contact_sheet.h"
 #include "render/frames.h"
 #include "render/glb_reader.h"
 #include "render/renderer.h"
@@ -100,7 +101,7 @@ core::Result<int> run_render(const Argv& argv) {
   auto args = parse_args(
       argv,
       {"-o", "--frames", "--size", "--camera", "--scene", "--eye", "--target", "--fov", "--fps", "--video"},
-      {});
+      {"--contact-sheet"});
   if (!args) return std::unexpected(args.error());
   const auto output = args->value("-o");
   if (args->positional.size() != 1 || !output || !args->value("--frames") || !args->value("--size"))
@@ -154,10 +155,16 @@ core::Result<int> run_render(const Argv& argv) {
 
   fs::path input = args->positional[0];
   if (fs::is_directory(input)) input /= "scene.glb";
-  // Before any work: frames go into a folder, the video into a file.
+  const bool sheet = args->flag("--contact-sheet");
+  if (sheet && args->value("--video"))
+    return std::unexpected(usage("--contact-sheet and --video exclude each other"));
+  // Before any work: frames go into a folder, a contact sheet and the video into files.
   std::error_code ec;
-  if (const auto type = fs::status(*output, ec).type();
-      output->empty() || (type != fs::file_type::not_found && type != fs::file_type::directory)) {
+  if (sheet) {
+    if (auto usable = check_output_files({*output}, {input.string()}); !usable)
+      return std::unexpected(usable.error());
+  } else if (const auto type = fs::status(*output, ec).type();
+             output->empty() || (type != fs::file_type::not_found && type != fs::file_type::directory)) {
     return core::fail(output->empty() ? core::ErrorCode::kUsage : core::ErrorCode::kCannotWrite,
                       "-o needs a folder for the frames; this is not one", *output);
   }
@@ -178,6 +185,15 @@ core::Result<int> run_render(const Argv& argv) {
   }
 
   const auto start = std::chrono::steady_clock::now();
+  if (sheet) {
+    auto image = render::contact_sheet(*scene, {*frames, settings, camera});
+    if (!image) return std::unexpected(image.error());
+    if (auto written = render::write_png(*output, *image); !written) return std::unexpected(written.error());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("contact sheet of %zu frame(s), %dx%d px, to %s in %.2f s\n", frames->size(), image->width,
+                image->height, output->c_str(), seconds);
+    return 0;
+  }
   render::FramesRequest request{*frames, camera, settings, *output, std::nullopt};
   if (const auto video = args->value("--video")) request.video = *video;
   if (auto written = render::write_frames(*scene, request); !written) return std::unexpected(written.error());
