@@ -108,7 +108,7 @@ core::Result<BodyModel> BodyModel::fit(const mocap::Skeleton& skeleton, const mo
   }
   if (model.parts_.empty())
     return core::fail(core::ErrorCode::kBadInput, "body model: no bone longer than 1 cm");
-  const std::vector<core::Transform> stand = mocap::forward_kinematics(skeleton, standing);
+  const std::vector<Axis> standing_axes = model.axes(mocap::forward_kinematics(skeleton, standing));
   const int n = static_cast<int>(model.parts_.size());
   for (int a = 0; a < n; ++a) {
     const BodyPart& arm = model.parts_[a];
@@ -121,27 +121,36 @@ core::Result<BodyModel> BodyModel::fit(const mocap::Skeleton& skeleton, const mo
       if (other.joint == skeleton.joints[arm.joint].parent) continue;  // the bone the arm hangs from
       model.self_pairs_.push_back({a, b, 0.0});
       model.self_pairs_.back().standing_overlap =
-          std::max(0.0, model.overlap(model.self_pairs_.back(), stand));
+          std::max(0.0, model.overlap(model.self_pairs_.back(), standing_axes));
     }
   }
   return model;
 }
 
-double BodyModel::overlap(const SelfPair& pair, const std::vector<core::Transform>& joint_world) const {
-  const auto [a0, a1] = axis(pair.arm_part, joint_world);
-  const auto [b0, b1] = axis(pair.other_part, joint_world);
+double BodyModel::overlap(const SelfPair& pair, const std::vector<Axis>& axes) const {
+  const Axis& a = axes[pair.arm_part];
+  const Axis& b = axes[pair.other_part];
   return parts_[pair.arm_part].radius + parts_[pair.other_part].radius -
-         scenes::segment_distance(a0, a1, b0, b1);
+         scenes::segment_distance(a.first, a.second, b.first, b.second);
+}
+
+std::vector<BodyModel::Axis> BodyModel::axes(const std::vector<core::Transform>& joint_world) const {
+  std::vector<Axis> out;
+  out.reserve(parts_.size());
+  for (int p = 0; p < static_cast<int>(parts_.size()); ++p) out.push_back(axis(p, joint_world));
+  return out;
 }
 
 std::pair<double, int> BodyModel::deepest_self_overlap(const std::vector<core::Transform>& joint_world,
                                                        std::optional<BodyChain> chain) const {
+  // Each part's axis once: an arm part is in some twenty pairs.
+  const std::vector<Axis> placed = axes(joint_world);
   std::pair<double, int> deepest{0.0, -1};
   for (int i = 0; i < static_cast<int>(self_pairs_.size()); ++i) {
     const SelfPair& pair = self_pairs_[i];
     const BodyChain arm = parts_[pair.arm_part].chain, other = parts_[pair.other_part].chain;
     if (chain && arm != *chain && other != *chain) continue;
-    const double beyond = overlap(pair, joint_world) - pair.standing_overlap;
+    const double beyond = overlap(pair, placed) - pair.standing_overlap;
     if (beyond > deepest.first) deepest = {beyond, i};
   }
   return deepest;

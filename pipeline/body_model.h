@@ -68,7 +68,9 @@ class BodyModel {
   std::pair<core::Vec3, core::Vec3> axis(int part, const std::vector<core::Transform>& joint_world) const;
 
  private:
-  double overlap(const SelfPair& pair, const std::vector<core::Transform>& joint_world) const;  // [m]
+  using Axis = std::pair<core::Vec3, core::Vec3>;
+  std::vector<Axis> axes(const std::vector<core::Transform>& joint_world) const;  // every part's [m, world]
+  double overlap(const SelfPair& pair, const std::vector<Axis>& axes) const;      // [m]
 
   std::vector<BodyPart> parts_;
   std::vector<SelfPair> self_pairs_;

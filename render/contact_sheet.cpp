@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "render/frames.h"
+
 namespace eugene::render {
 namespace {
 
@@ -48,11 +50,7 @@ core::Result<Image> contact_sheet(const RenderScene& scene, const ContactSheetRe
     return core::fail(core::ErrorCode::kBadInput,
                       "render: the contact sheet needs an actor; the scene has none");
   if (request.frames.empty()) return core::fail(core::ErrorCode::kBadInput, "render: no frame given");
-  for (int frame : request.frames)
-    if (frame < 0 || frame >= scene.frame_count)
-      return core::fail(core::ErrorCode::kBadInput, "render: frame " + std::to_string(frame) +
-                                                        " is outside 0.." +
-                                                        std::to_string(scene.frame_count - 1));
+  if (auto checked = check_frames(scene, request.frames); !checked) return std::unexpected(checked.error());
   auto renderer = Renderer::create(request.tile);
   if (!renderer) return std::unexpected(renderer.error());
   const int w = request.tile.width, h = request.tile.height;

@@ -13,12 +13,17 @@ std::string frame_file_name(int frame) {
   return name;
 }
 
-core::Result<void> write_frames(const RenderScene& scene, const FramesRequest& request) {
-  for (int frame : request.frames)
+core::Result<void> check_frames(const RenderScene& scene, const std::vector<int>& frames) {
+  for (int frame : frames)
     if (frame < 0 || frame >= scene.frame_count)
       return core::fail(core::ErrorCode::kBadInput, "render: frame " + std::to_string(frame) +
                                                         " is outside 0.." +
                                                         std::to_string(scene.frame_count - 1));
+  return {};
+}
+
+core::Result<void> write_frames(const RenderScene& scene, const FramesRequest& request) {
+  if (auto checked = check_frames(scene, request.frames); !checked) return checked;
   auto renderer = Renderer::create(request.settings);
   if (!renderer) return std::unexpected(renderer.error());
   std::error_code error;

@@ -27,6 +27,9 @@ struct FramesRequest {
 // "frame_0042.png"
 std::string frame_file_name(int frame);
 
+// kBadInput naming the first of `frames` outside 0..scene.frame_count-1.
+core::Result<void> check_frames(const RenderScene& scene, const std::vector<int>& frames);
+
 // Each PNG is written atomically. Errors: the renderer's (kInternal when EGL
 // is unusable), kBadInput for a frame out of range, kCannotWrite for files.
 core::Result<void> write_frames(const RenderScene& scene, const FramesRequest& request);
