@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 #include "core/files.h"
 
@@ -85,6 +86,16 @@ core::Result<double> parse_number(const std::string& option, const std::string& 
     return fail(ErrorCode::kUsage, "option " + option + " needs a number, got '" + text + "'");
   }
   return value;
+}
+
+std::vector<std::filesystem::path> search_path_option(const Args& args) {
+  std::vector<std::filesystem::path> folders;
+  if (auto dirs = args.value("--search-path")) {
+    std::stringstream in(*dirs);
+    for (std::string dir; std::getline(in, dir, ':');)
+      if (!dir.empty()) folders.emplace_back(dir);
+  }
+  return folders;
 }
 
 }  // namespace eugene::app

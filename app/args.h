@@ -34,6 +34,9 @@ core::Result<Args> parse_args(const std::vector<std::string>& argv,
 core::Result<void> check_output_files(const std::vector<std::string>& outputs,
                                       const std::vector<std::filesystem::path>& inputs);
 
+// The folders of --search-path DIRS, separated by ':' (none when absent).
+std::vector<std::filesystem::path> search_path_option(const Args& args);
+
 core::Result<double> parse_number(const std::string& option, const std::string& text);
 
 }  // namespace eugene::app

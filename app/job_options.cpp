@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -11,11 +10,7 @@ namespace eugene::app {
 
 core::Result<jobs::JobOptions> job_options(const Args& args) {
   jobs::JobOptions options;
-  if (auto dirs = args.value("--search-path")) {
-    std::stringstream in(*dirs);
-    for (std::string dir; std::getline(in, dir, ':');)
-      if (!dir.empty()) options.search_path.emplace_back(dir);
-  }
+  options.search_path = search_path_option(args);
   if (auto roadmap = args.value("--roadmap")) options.roadmap = *roadmap;
   if (auto budget = args.value("--time-budget")) {
     auto seconds = parse_number("--time-budget", *budget);

@@ -53,6 +53,15 @@ const Command kCommands[] = {
         (v, omega), its Delaunay triangulation and hull; --png draws it, with
         the (v, omega) a path specification asks for as a trace.
 )"},
+    {{"robot", "inspect"},
+     eugene::app::run_robot_inspect,
+     R"(  robot inspect URDF [--search-path DIRS] [--json] [-o FILE]
+        What Eugene reads of a URDF file: links, joints, degrees of freedom
+        with their position [rad or m], velocity and effort limits, mimic
+        joints, geometry and mass. DIRS: folders meshes may come from
+        (package://NAME/... is DIR/NAME/... or, without a folder NAME, found
+        under the URDF's nearest ancestor inside DIR), separated by ':'.
+)"},
     {{"locomotion"},
      eugene::app::run_locomotion,
      R"(  locomotion --library DIR --path PATH_SPEC [--fps N] -o OUT.bvh [--report FILE.json]

@@ -18,7 +18,7 @@ endfunction()
 # beside it (tests that need it skip when it is absent). The files that feed
 # Eugene hostile input get the label "bad-input", which the sanitizer build
 # runs (README).
-set(EUGENE_BAD_INPUT_TESTS "bad_input|bad_input_mesh|bvh_bad_input|output_safety|output_folder|isolated|mesh_import|scene_loader|files|roadmap_trust")
+set(EUGENE_BAD_INPUT_TESTS "bad_input|bad_input_mesh|bvh_bad_input|output_safety|output_folder|isolated|mesh_import|scene_loader|files|roadmap_trust|urdf_loader|robot_inspect")
 function(eugene_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   foreach(source ${sources})

@@ -8,6 +8,7 @@
 
 #include "scenes/mesh_check.h"
 #include "scenes/mesh_import.h"
+#include "scenes/resource_path.h"
 
 namespace eugene::scenes::scene_parts {
 
@@ -45,66 +46,12 @@ Result<Transform> read_pose(Loader& loader, Fields& parent, const std::string& k
 
 namespace {
 
-// An existing file, or why not; never throws (a symbolic-link loop is a reason).
-std::string file_problem(const fs::path& path) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec && ec != std::errc::no_such_file_or_directory) return ec.message();
-  if (!fs::exists(status)) return "does not exist";
-  if (!fs::is_regular_file(status)) return "is not a regular file";
-  return {};
-}
-
-// Mesh paths stay inside the scene file's folder tree or a search-path
-// folder, symbolic links resolved: a scene (perhaps someone else's) names
-// meshes, not arbitrary files.
-Result<fs::path> resolve_mesh_path(const Loader& loader, const Fields& fields, const std::string& key,
-                                   const std::string& uri) {
-  for (const std::string scheme : {"package://", "model://"}) {
-    if (!uri.starts_with(scheme)) continue;
-    const std::string rest = uri.substr(scheme.size());
-    if (!reference_inside(rest)) return fields.error(key, "'" + uri + "' leaves the search path");
-    for (const fs::path& dir : loader.search_path) {
-      const fs::path candidate = dir / rest;
-      const std::string problem = file_problem(candidate);
-      if (problem.empty() && !lies_in(candidate, dir))
-        return fields.error(key, "'" + uri + "' leads out of the search path (a symbolic link)");
-      if (problem.empty()) return candidate;
-      if (problem != "does not exist") return fields.error(key, "'" + candidate.string() + "' " + problem);
-    }
-    return fields.error(key, "'" + uri + "' not found in the search path (" +
-                                 std::to_string(loader.search_path.size()) + " folders)");
-  }
-  if (uri.find("://") != std::string::npos)
-    return fields.error(key, "unsupported URI scheme in '" + uri + "'");
-  std::error_code ec;
-  const fs::path path = fs::absolute(fs::path(uri).is_absolute() ? fs::path(uri) : loader.base_dir / uri, ec)
-                            .lexically_normal();
-  // Named inside first, then a file, then inside once links are resolved:
-  // each failure gets its own reason.
-  const auto inside = [&](const auto& test) {
-    bool found = test(path, loader.base_dir);
-    for (const fs::path& dir : loader.search_path) found = found || test(path, dir);
-    return found;
-  };
-  if (!inside(lies_in_lexically)) {
-    return fields.error(key, "mesh file '" + uri +
-                                 "' lies outside the scene's folder and the search path (give its folder "
-                                 "with --search-path)");
-  }
-  if (const std::string problem = file_problem(path); !problem.empty())
-    return fields.error(key, "mesh file '" + path.string() + "' " + problem);
-  if (!inside(lies_in))
-    return fields.error(
-        key, "mesh file '" + uri + "' leads out of the scene's folder and the search path (a symbolic link)");
-  return path;
-}
-
 Result<Shape> read_mesh(Loader& loader, Fields& fields) {
   auto file = fields.text("file");
   if (!file) return std::unexpected(file.error());
-  auto path = resolve_mesh_path(loader, fields, "file", *file);
-  if (!path) return std::unexpected(path.error());
+  auto path =
+      resolve_resource(*file, ResourceRoots{loader.base_dir, "scene", loader.search_path}, "mesh file");
+  if (!path) return fields.error("file", path.error());
   auto scale = fields.number("scale", kMeshScale, 1.0, 1.0);
   if (!scale) return std::unexpected(scale.error());
   auto up = fields.text("up", "auto");
@@ -356,23 +303,6 @@ Result<CarriedObject> read_object(Loader& loader, Fields& top, const std::vector
   }
   if (auto done = fields->finish(); !done) return std::unexpected(done.error());
   return object;
-}
-
-bool lies_in_lexically(const fs::path& path, const fs::path& dir) {
-  std::error_code ec;
-  const fs::path root = fs::absolute(dir, ec).lexically_normal();
-  const fs::path normal = fs::absolute(path, ec).lexically_normal();
-  const auto [r, p] = std::mismatch(root.begin(), root.end(), normal.begin(), normal.end());
-  return !ec && (r == root.end() || (std::next(r) == root.end() && r->empty()));
-}
-
-bool lies_in(const fs::path& path, const fs::path& dir) {
-  std::error_code ec, ec_root;
-  const fs::path resolved = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  const fs::path root = fs::weakly_canonical(fs::absolute(dir, ec_root), ec_root);
-  if (ec || ec_root) return false;
-  const auto [r, p] = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
-  return r == root.end() || (std::next(r) == root.end() && r->empty());
 }
 
 }  // namespace eugene::scenes::scene_parts

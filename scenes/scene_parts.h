@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scenes/resource_path.h"
 #include "scenes/scene.h"
 #include "scenes/yaml_fields.h"
 
@@ -53,12 +54,6 @@ struct Loader {
   // many times is read once.
   std::map<std::tuple<std::string, double, int>, TriangleMesh> imported;
 };
-
-// Whether `path` lies in `dir` or below it once both are resolved (symbolic
-// links followed as far as they exist).
-bool lies_in(const std::filesystem::path& path, const std::filesystem::path& dir);
-// The same by the names alone, links not followed.
-bool lies_in_lexically(const std::filesystem::path& path, const std::filesystem::path& dir);
 
 core::Result<core::Transform> read_pose(Loader& loader, Fields& parent, const std::string& key,
                                         bool required);

@@ -11,6 +11,8 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format nlohmann-json3-dev
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
   libfcl-dev libassimp-dev libyaml-cpp-dev
+  liburdfdom-dev libtinyxml2-dev libconsole-bridge-dev
+  liborocos-kdl-dev libkdl-parser-dev
   libopencv-dev
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev

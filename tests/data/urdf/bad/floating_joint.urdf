@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<!-- Eugene test corpus: a URDF that must be refused; the defect is on the line the test names. -->
+<robot name="bad">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="floating">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+</robot>

@@ -1,0 +1,10 @@
+<?xml version="1.0"?>
+<!-- Eugene test corpus: a URDF that must be refused; the defect is on the line the test names. -->
+<robot name="bad">
+  <link name="a"/>
+  <joint name="aa" type="revolute">
+    <parent link="a"/>
+    <child link="a"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/>
+  </joint>
+</robot>

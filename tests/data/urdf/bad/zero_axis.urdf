@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<!-- Eugene test corpus: a URDF that must be refused; the defect is on the line the test names. -->
+<robot name="bad">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="continuous">
+    <parent link="a"/>
+    <child link="b"/>
+    <axis xyz="0 0 0"/>
+  </joint>
+</robot>
