@@ -2,7 +2,8 @@
 // urdfdom, mesh paths resolved, meshes not read) and forward kinematics of
 // every link. The reference robots come from ../shared/assets-ref/robots
 // (PR2: 82 links, 20 DOF; UR5: 11 links, 6 DOF; JVRC-1: 60 links, 34 DOF);
-// the hand-written test arm (tests/data/urdf) runs without it.
+// the hand-written test arms (tests/data/urdf) run without it; and the
+// closed-form 6R IK.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -10,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "kinematics/six_r_ik.h"
+#include "robots/arm_chain.h"
 #include "robots/forward_kinematics.h"
 #include "robots/urdf_loader.h"
 
@@ -68,6 +71,44 @@ void forward_kinematics(benchmark::State& state, const std::string& name) {
   state.SetLabel(std::to_string(model->links.size()) + " links");
 }
 
+// Closed-form 6R IK (kinematics/six_r_ik.h): the UR5's base_link → tool0, or
+// the test arm; targets are tool frames of random configurations.
+void six_r_ik(benchmark::State& state, const std::string& name, bool nearest) {
+  const RobotFile file = robot_file(name);
+  if (!fs::exists(file.urdf)) return state.SkipWithError("needs ../shared/assets-ref/robots");
+  auto model = robots::load_urdf(file.urdf, {.search_path = {file.folder}});
+  if (!model) return state.SkipWithError(model.error().what().c_str());
+  const bool ur5 = name == "ur5";
+  auto chain = robots::arm_chain(*model, ur5 ? "base_link" : "base", ur5 ? "tool0" : "tool");
+  if (!chain) return state.SkipWithError(chain.error().what().c_str());
+  auto arm = robots::six_r_arm(*model, *chain);
+  if (!arm) return state.SkipWithError(arm.error().what().c_str());
+  auto ik = kinematics::SixRIk::make(*arm);
+  if (!ik) return state.SkipWithError(ik.error().what().c_str());
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  std::vector<core::Transform> targets;
+  std::vector<kinematics::SixJoints> near;
+  for (int i = 0; i < 1024; ++i) {
+    kinematics::SixJoints q;
+    for (double& value : q) value = angle(rng);
+    targets.push_back(ik->forward(q));
+    kinematics::SixJoints nudged = q;
+    for (double& value : nudged) value += 0.01;
+    near.push_back(nudged);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % targets.size();
+    if (nearest) {
+      benchmark::DoNotOptimize(ik->solve_nearest(targets[k], near[k]));
+    } else {
+      benchmark::DoNotOptimize(ik->solve_all(targets[k]));
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 BENCHMARK_CAPTURE(load, pr2, std::string("pr2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(load, ur5, std::string("ur5"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(load, jvrc1, std::string("jvrc1"))->Unit(benchmark::kMillisecond);
@@ -75,5 +116,8 @@ BENCHMARK_CAPTURE(forward_kinematics, pr2, std::string("pr2"));
 BENCHMARK_CAPTURE(forward_kinematics, ur5, std::string("ur5"));
 BENCHMARK_CAPTURE(forward_kinematics, jvrc1, std::string("jvrc1"));
 BENCHMARK_CAPTURE(forward_kinematics, test_arm, std::string("arm"));
+BENCHMARK_CAPTURE(six_r_ik, ur5_nearest, std::string("ur5"), true);
+BENCHMARK_CAPTURE(six_r_ik, ur5_all, std::string("ur5"), false);
+BENCHMARK_CAPTURE(six_r_ik, test_arm_nearest, std::string("six_r_arm"), true);
 
 }  // namespace
