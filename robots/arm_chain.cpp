@@ -46,28 +46,62 @@ core::Result<ArmChain> arm_chain(const RobotModel& model, const std::string& bas
   return chain;
 }
 
-core::Result<kinematics::SixRArm> six_r_arm(const RobotModel& model, const ArmChain& chain) {
+namespace {
+
+// The chain's joints at the zero configuration in the base link's frame.
+struct PlacedJoints {
+  std::vector<core::Vec3> axis, point;  // [base frame], [m]
+  std::vector<double> lower, upper;     // [rad]
+  core::Transform tool = core::Transform::Identity();
+};
+
+core::Result<PlacedJoints> place_revolute(const RobotModel& model, const ArmChain& chain, std::size_t count,
+                                          const std::string& family) {
   const auto refuse = [&](const std::string& reason) {
-    return core::bad_input(model.file.string(), 0, "not a 6R arm: " + reason);
+    return core::bad_input(model.file.string(), 0, "not a " + family + " arm: " + reason);
   };
-  if (chain.joints.size() != 6)
-    return refuse("the chain has " + std::to_string(chain.joints.size()) + " movable joints, not 6");
-  kinematics::SixRArm arm;
-  core::Transform frame = core::Transform::Identity();
-  std::size_t next = 0;
+  if (chain.joints.size() != count)
+    return refuse("the chain has " + std::to_string(chain.joints.size()) + " movable joints, not " +
+                  std::to_string(count));
+  PlacedJoints placed;
   for (int j : joints_down(model, chain.base_link, chain.tip_link)) {
     const Joint& joint = model.joints[static_cast<std::size_t>(j)];
-    frame = frame * joint_transform(joint, 0.0);
+    placed.tool = placed.tool * joint_transform(joint, 0.0);
     if (joint.dof < 0) continue;
     if (joint.type == JointType::kPrismatic) return refuse("joint '" + joint.name + "' is prismatic");
-    arm.axis[next] = (frame.linear() * joint.axis).normalized();
-    arm.point[next] = frame.translation();
-    arm.lower[next] = joint.limits.lower;
-    arm.upper[next] = joint.limits.upper;
-    ++next;
+    placed.axis.push_back((placed.tool.linear() * joint.axis).normalized());
+    placed.point.push_back(placed.tool.translation());
+    placed.lower.push_back(joint.limits.lower);
+    placed.upper.push_back(joint.limits.upper);
   }
-  arm.tool_at_zero = frame;
+  return placed;
+}
+
+template <class Arm>
+Arm pack(const PlacedJoints& placed) {
+  Arm arm;
+  for (std::size_t i = 0; i < arm.axis.size(); ++i) {
+    arm.axis[i] = placed.axis[i];
+    arm.point[i] = placed.point[i];
+    arm.lower[i] = placed.lower[i];
+    arm.upper[i] = placed.upper[i];
+  }
+  arm.tool_at_zero = placed.tool;
   return arm;
+}
+
+}  // namespace
+
+core::Result<kinematics::SixRArm> six_r_arm(const RobotModel& model, const ArmChain& chain) {
+  auto placed = place_revolute(model, chain, 6, "6R");
+  if (!placed) return std::unexpected(placed.error());
+  return pack<kinematics::SixRArm>(*placed);
+}
+
+core::Result<kinematics::SevenRArm> seven_r_arm(const RobotModel& model, const ArmChain& chain) {
+  auto placed = place_revolute(model, chain, 7, "7R");
+  if (!placed) return std::unexpected(placed.error());
+  return pack<kinematics::SevenRArm>(*placed);
 }
 
 }  // namespace eugene::robots

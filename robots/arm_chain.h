@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "kinematics/seven_r_ik.h"
 #include "kinematics/six_r_ik.h"
 #include "robots/robot_model.h"
 
@@ -23,9 +24,12 @@ struct ArmChain {
 core::Result<ArmChain> arm_chain(const RobotModel& model, const std::string& base_link,
                                  const std::string& tip_link);
 
-// The chain as a UR-family 6R arm: axes and tool frame at zero in the base
+// The chain as a 6R arm for the UR-family solver: axes and tool frame at zero in the base
 // link's frame [m], limits from the URDF. kBadInput when the chain is not six
 // revolute or continuous joints; SixRIk::make checks the geometry.
 core::Result<kinematics::SixRArm> six_r_arm(const RobotModel& model, const ArmChain& chain);
+
+// The same for seven joints, for the PR2-family solver (kinematics/seven_r_ik.h).
+core::Result<kinematics::SevenRArm> seven_r_arm(const RobotModel& model, const ArmChain& chain);
 
 }  // namespace eugene::robots
