@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "kinematics/screw_geometry.h"
+
 namespace eugene::kinematics {
 
 namespace {
@@ -14,40 +16,19 @@ namespace {
 using core::Mat3;
 using core::Transform;
 using core::Vec3;
+using screw::kAxisTolerance;
+using screw::kEdge;
+using screw::kMeetTolerance;
+using screw::rotation_about;
+using screw::turn_about;
+using screw::within;
 
-constexpr double kAxisTolerance = 1e-6;                 // [rad]
-constexpr double kMeetTolerance = 1e-6;                 // [m]
-constexpr double kEdge = 1e-10;                         // rounding beyond ±1 at the workspace's edge
 constexpr double kRollStep = 0.25 * core::kPi / 180.0;  // [rad] joint-3 search grid
 
 // Closest point of line (p, u) to x.
 Vec3 foot_on(const Vec3& p, const Vec3& u, const Vec3& x) { return p + u * u.dot(x - p); }
 
 double line_distance(const Vec3& p, const Vec3& u, const Vec3& x) { return (x - foot_on(p, u, x)).norm(); }
-
-Transform rotation_about(const Vec3& point, const Vec3& axis, double angle) {
-  Transform g = Transform::Identity();
-  g.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-  g.translation() = point - g.linear() * point;
-  return g;
-}
-
-std::optional<double> turn_about(const Vec3& u, const Vec3& x, const Vec3& y) {
-  const Vec3 xp = x - u * u.dot(x), yp = y - u * u.dot(y);
-  if (xp.norm() < 1e-9 || yp.norm() < 1e-9) return std::nullopt;
-  return std::atan2(u.dot(xp.cross(yp)), xp.dot(yp));
-}
-
-std::optional<double> within(double theta, double reference, double lower, double upper) {
-  const double turn = 2.0 * core::kPi;
-  const double nearest = theta + turn * std::round((reference - theta) / turn);
-  std::optional<double> best;
-  for (double candidate : {nearest, nearest - turn, nearest + turn}) {
-    if (candidate < lower - 1e-12 || candidate > upper + 1e-12) continue;
-    if (!best || std::abs(candidate - reference) < std::abs(*best - reference)) best = candidate;
-  }
-  return best;
-}
 
 // Paden–Kahan subproblem 2 for unit directions: the (θ1, θ2) with
 // R(w1, θ1)·R(w2, θ2)·p = q, up to two; w1 and w2 not parallel.
@@ -81,12 +62,8 @@ core::Result<SevenRIk> SevenRIk::make(const SevenRArm& arm) {
   };
   SevenRIk ik;
   ik.arm_ = arm;
-  for (int i = 0; i < 7; ++i) {
-    if (std::abs(arm.axis[i].norm() - 1.0) > 1e-9)
-      return refuse("joint " + std::to_string(i + 1) + " axis is not a unit vector");
-    if (!(arm.lower[i] <= arm.upper[i]))
-      return refuse("joint " + std::to_string(i + 1) + " lower limit above upper");
-  }
+  if (const std::string problem = screw::joints_problem(arm.axis, arm.lower, arm.upper); !problem.empty())
+    return refuse(problem);
   ik.z_ = arm.axis[0];
   ik.y_ = arm.axis[1];
   if (std::abs(ik.z_.dot(ik.y_)) > kAxisTolerance) return refuse("joint 2 is not perpendicular to joint 1");
@@ -222,7 +199,8 @@ std::vector<SevenJoints> SevenRIk::solve_at_roll(const Transform& target, double
   return solutions;
 }
 
-std::optional<SevenJoints> SevenRIk::solve_nearest(const Transform& target, const SevenJoints& previous) const {
+std::optional<SevenJoints> SevenRIk::solve_nearest(const Transform& target,
+                                                   const SevenJoints& previous) const {
   // Beyond the arm's full stretch no roll helps.
   const double stretch = std::abs(offset_) + std::abs(upper_arm_) + std::abs(forearm_);
   if ((target * wrist_tool_ - foot_).norm() > stretch + 1e-9) return std::nullopt;

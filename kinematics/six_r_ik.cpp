@@ -5,18 +5,21 @@
 
 #include <Eigen/Geometry>
 
+#include "kinematics/screw_geometry.h"
+
 namespace eugene::kinematics {
 
 namespace {
 
 using core::Transform;
 using core::Vec3;
-
-constexpr double kAxisTolerance = 1e-6;  // [rad] parallel / perpendicular
-constexpr double kMeetTolerance = 1e-6;  // [m] axes meeting
-// acos/asin arguments this far beyond ±1 are rounding at the edge of the
-// workspace, not an unreachable pose.
-constexpr double kEdge = 1e-10;
+using screw::kAxisTolerance;
+using screw::kEdge;
+using screw::kMeetTolerance;
+using screw::rotation_about;
+using screw::safe_acos;
+using screw::turn_about;
+using screw::within;
 
 struct Meeting {
   Vec3 point;       // midway between the closest points
@@ -33,39 +36,6 @@ Meeting meet(const Vec3& pa, const Vec3& ua, const Vec3& pb, const Vec3& ub) {
   return {(a_point + b_point) / 2.0, (a_point - b_point).norm()};
 }
 
-Transform rotation_about(const Vec3& point, const Vec3& axis, double angle) {
-  Transform g = Transform::Identity();
-  g.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-  g.translation() = point - g.linear() * point;
-  return g;
-}
-
-// The angle that turns x onto y about unit axis u, both taken in the plane
-// normal to u; nullopt when x or y lies along u (any angle does).
-std::optional<double> turn_about(const Vec3& u, const Vec3& x, const Vec3& y) {
-  const Vec3 xp = x - u * u.dot(x), yp = y - u * u.dot(y);
-  if (xp.norm() < 1e-9 || yp.norm() < 1e-9) return std::nullopt;
-  return std::atan2(u.dot(xp.cross(yp)), xp.dot(yp));
-}
-
-// acos of a value that may be a rounding beyond ±1; nullopt when truly beyond.
-std::optional<double> safe_acos(double value) {
-  if (std::abs(value) > 1.0 + kEdge) return std::nullopt;
-  return std::acos(std::clamp(value, -1.0, 1.0));
-}
-
-// θ + 2πk within [lower, upper] nearest `reference`; nullopt when none is.
-std::optional<double> within(double theta, double reference, double lower, double upper) {
-  const double turn = 2.0 * core::kPi;
-  const double nearest = theta + turn * std::round((reference - theta) / turn);
-  std::optional<double> best;
-  for (double candidate : {nearest, nearest - turn, nearest + turn}) {
-    if (candidate < lower - 1e-12 || candidate > upper + 1e-12) continue;
-    if (!best || std::abs(candidate - reference) < std::abs(*best - reference)) best = candidate;
-  }
-  return best;
-}
-
 std::string joint_name(int index) { return "joint " + std::to_string(index + 1); }
 
 }  // namespace
@@ -76,11 +46,8 @@ core::Result<SixRIk> SixRIk::make(const SixRArm& arm) {
   };
   SixRIk ik;
   ik.arm_ = arm;
-  for (int i = 0; i < 6; ++i) {
-    if (std::abs(arm.axis[i].norm() - 1.0) > 1e-9)
-      return refuse(joint_name(i) + " axis is not a unit vector");
-    if (!(arm.lower[i] <= arm.upper[i])) return refuse(joint_name(i) + " lower limit above upper");
-  }
+  if (const std::string problem = screw::joints_problem(arm.axis, arm.lower, arm.upper); !problem.empty())
+    return refuse(problem);
   ik.n_ = arm.axis[1];
   for (int i = 1; i <= 3; ++i) {
     if (arm.axis[i].cross(ik.n_).norm() > kAxisTolerance)

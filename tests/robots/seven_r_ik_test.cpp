@@ -11,9 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "robots/arm_chain.h"
 #include "robots/forward_kinematics.h"
 #include "robots/urdf_loader.h"
+#include "tests/robots/loaded_arm.h"
 #include "tests/support/test_paths.h"
 
 namespace eugene::robots {
@@ -23,31 +23,20 @@ namespace fs = std::filesystem;
 using kinematics::SevenJoints;
 using kinematics::SevenRIk;
 
-struct Arm {
-  RobotModel model;
-  ArmChain chain;
-  SevenRIk ik;
-};
+using Arm = LoadedArm<SevenRIk>;
 
-Arm load_arm(const fs::path& urdf, const std::vector<fs::path>& search_path, const std::string& base,
-             const std::string& tip) {
-  auto model = load_urdf(urdf, {.search_path = search_path});
-  EXPECT_TRUE(model) << model.error().what();
-  auto chain = arm_chain(*model, base, tip);
-  EXPECT_TRUE(chain) << chain.error().what();
-  auto arm = seven_r_arm(*model, *chain);
-  EXPECT_TRUE(arm) << arm.error().what();
-  auto ik = SevenRIk::make(*arm);
-  EXPECT_TRUE(ik) << ik.error().what();
-  return {*model, *chain, *ik};
+Arm load(const fs::path& urdf, const std::vector<fs::path>& search_path, const std::string& base,
+         const std::string& tip) {
+  return load_arm<SevenRIk>(urdf, search_path, base, tip, [](const RobotModel& model, const ArmChain& chain) {
+    return seven_r_arm(model, chain);
+  });
 }
 
-Arm test_arm() { return load_arm(testing::test_data("urdf/seven_r_arm.urdf"), {}, "torso", "tool"); }
+Arm test_arm() { return load(testing::test_data("urdf/seven_r_arm.urdf"), {}, "torso", "tool"); }
 
 Arm pr2_right_arm() {
   const fs::path pr2 = testing::shared_dir() / "assets-ref/robots/pr2";
-  return load_arm(pr2 / "robots/pr2_description/urdf/pr2.urdf", {pr2}, "torso_lift_link",
-                  "r_gripper_tool_frame");
+  return load(pr2 / "robots/pr2_description/urdf/pr2.urdf", {pr2}, "torso_lift_link", "r_gripper_tool_frame");
 }
 
 SevenJoints random_joints(const SevenRIk& ik, std::mt19937_64& rng) {

@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "robots/arm_chain.h"
 #include "robots/forward_kinematics.h"
 #include "robots/urdf_loader.h"
+#include "tests/robots/loaded_arm.h"
 #include "tests/support/test_paths.h"
 
 namespace eugene::robots {
@@ -22,26 +22,16 @@ namespace fs = std::filesystem;
 using kinematics::SixJoints;
 using kinematics::SixRIk;
 
-struct Arm {
-  RobotModel model;
-  ArmChain chain;
-  SixRIk ik;
-};
+using Arm = LoadedArm<SixRIk>;
 
-Arm load_arm(const fs::path& urdf, const std::vector<fs::path>& search_path, const std::string& base,
-             const std::string& tip) {
-  auto model = load_urdf(urdf, {.search_path = search_path});
-  EXPECT_TRUE(model) << model.error().what();
-  auto chain = arm_chain(*model, base, tip);
-  EXPECT_TRUE(chain) << chain.error().what();
-  auto arm = six_r_arm(*model, *chain);
-  EXPECT_TRUE(arm) << arm.error().what();
-  auto ik = SixRIk::make(*arm);
-  EXPECT_TRUE(ik) << ik.error().what();
-  return {*model, *chain, *ik};
+Arm load(const fs::path& urdf, const std::vector<fs::path>& search_path, const std::string& base,
+         const std::string& tip) {
+  return load_arm<SixRIk>(urdf, search_path, base, tip, [](const RobotModel& model, const ArmChain& chain) {
+    return six_r_arm(model, chain);
+  });
 }
 
-Arm test_arm() { return load_arm(testing::test_data("urdf/six_r_arm.urdf"), {}, "base", "tool"); }
+Arm test_arm() { return load(testing::test_data("urdf/six_r_arm.urdf"), {}, "base", "tool"); }
 
 SixJoints random_joints(const SixRIk& ik, std::mt19937_64& rng) {
   SixJoints q{};
@@ -119,7 +109,7 @@ TEST(SixRIk, TestArmSolvesEveryReachablePose) { round_trips(test_arm(), 100'000)
 TEST(SixRIk, Ur5SolvesEveryReachablePose) {
   EUGENE_REQUIRE_SHARED();
   const fs::path robots = testing::shared_dir() / "assets-ref/robots/ur5";
-  round_trips(load_arm(robots / "robots/ur_description/urdf/ur5_robot.urdf", {robots}, "base_link", "tool0"),
+  round_trips(load(robots / "robots/ur_description/urdf/ur5_robot.urdf", {robots}, "base_link", "tool0"),
               100'000);
 }
 
