@@ -14,6 +14,7 @@ using Argv = std::vector<std::string>;
 core::Result<int> run_mocap_inspect(const Argv& argv);
 core::Result<int> run_mocap_space(const Argv& argv);
 core::Result<int> run_robot_inspect(const Argv& argv);
+core::Result<int> run_robot_export(const Argv& argv);
 core::Result<int> run_locomotion(const Argv& argv);
 core::Result<int> run_plan(const Argv& argv);
 core::Result<int> run_animate(const Argv& argv);

@@ -62,6 +62,14 @@ const Command kCommands[] = {
         (package://NAME/... is DIR/NAME/... or, without a folder NAME, found
         under the URDF's nearest ancestor inside DIR), separated by ':'.
 )"},
+    {{"robot", "export"},
+     eugene::app::run_robot_export,
+     R"(  robot export URDF -o OUT.glb [--search-path DIRS] [--sweep S]
+        The robot alone as a GLB: its links nested as its joints are, with
+        their visual meshes and the URDF's colours; at rest (each joint at 0,
+        or at its limit nearest 0), or with --sweep each degree of freedom in
+        turn out to its limits and back (±180° at most), S seconds each.
+)"},
     {{"locomotion"},
      eugene::app::run_locomotion,
      R"(  locomotion --library DIR --path PATH_SPEC [--fps N] -o OUT.bvh [--report FILE.json]

@@ -1,8 +1,8 @@
 #pragma once
-// What an export holds: the actors (skeleton, clip, fitted body), the
-// carried object and its track, the environment, the cameras and the run's
-// metadata. Filled by jobs/ from a run, written by gltf_export.h, drawn by
-// render/ (render::from_export).
+// What an export holds: the actors (skeleton, clip, fitted body), the robots
+// (links and their visual shapes, joint positions per frame), the carried
+// object and its track, the environment, the cameras and the run's metadata. Filled by jobs/ from a run,
+// written by gltf_export.h, drawn by render/ (render::from_export).
 
 #include <cstdint>
 #include <optional>
@@ -12,6 +12,8 @@
 #include "core/geometry.h"
 #include "exporters/body_mesh.h"
 #include "mocap/skeleton.h"
+#include "robots/link_shapes.h"
+#include "robots/robot_model.h"
 #include "scenes/scene.h"
 #include "scenes/shapes.h"
 
@@ -26,6 +28,15 @@ struct ExportActor {
   BodyMesh mesh;  // fitted to *skeleton (fit_body_mesh)
 };
 
+struct ExportRobot {
+  std::string name;
+  const robots::RobotModel* model = nullptr;
+  std::vector<robots::LinkShape> visuals;   // each in its link's frame [m]
+  std::vector<core::Transform> root_track;  // root link → world per frame at ExportScene::fps [m, world]
+  // Per frame, RobotModel::dof_joints order [rad or m]; as many as root_track.
+  std::vector<Eigen::VectorXd> configurations;
+};
+
 struct ExportObject {
   std::string name;
   std::vector<scenes::Body> parts;     // poses [m, object frame]
@@ -35,6 +46,7 @@ struct ExportObject {
 struct ExportScene {
   std::string name = "eugene";  // names the root node and the animation
   std::vector<ExportActor> actors;
+  std::vector<ExportRobot> robots;
   std::optional<ExportObject> object;
   std::vector<scenes::Body> environment;  // static, poses [m, world]
   std::vector<scenes::Camera> cameras;    // [m, world], written as glTF camera nodes named after them

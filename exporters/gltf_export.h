@@ -11,6 +11,12 @@
 // exporter also applies), and every node transform T becomes C T C^-1 with C
 // that rotation, so joint-local frames are the converted Eugene frames.
 //
+// Robots: a node named after each robot holding one node per link,
+// "<robot>:<link>", nested as the URDF's joints nest them, each link's node
+// animated by its joint (the root link's by the robot's track), no skin; the
+// visual shapes are static children "<robot>:<link>:visual<i>" in the URDF's
+// colours.
+//
 // Names: the root node is ExportScene::name, the animation
 // "<ExportScene::name>:animation"; each actor is a node named after
 // it holding "<actor>:<joint>" nodes (so two actors with one skeleton do not

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <set>
 #include <string>
 #include <system_error>
@@ -159,6 +160,20 @@ void add_cameras(Json& gltf, const std::vector<GltfCamera>& cameras) {
   }
 }
 
+// Every node's own transform as Eugene built it, by name (names are unique).
+void restore_node_poses(Json& gltf, const std::vector<GltfNodePose>& poses) {
+  std::map<std::string, const GltfNodePose*> by_name;
+  for (const GltfNodePose& pose : poses) by_name[pose.name] = &pose;
+  for (Json& node : gltf["nodes"]) {
+    const auto found = by_name.find(node.value("name", ""));
+    if (found == by_name.end()) continue;
+    for (const char* key : {"matrix", "translation", "rotation", "scale"}) node.erase(key);
+    const GltfNodePose& pose = *found->second;
+    if (pose.translation != std::array<double, 3>{0, 0, 0}) node["translation"] = pose.translation;
+    if (pose.rotation != std::array<double, 4>{0, 0, 0, 1}) node["rotation"] = pose.rotation;
+  }
+}
+
 // The metadata, cameras, and no declared extension that nothing uses:
 // assimp 5.2 declares KHR_materials_volume for every material and
 // FB_ngon_encoding (ngons as triangle fans), which means nothing for
@@ -166,6 +181,7 @@ void add_cameras(Json& gltf, const std::vector<GltfCamera>& cameras) {
 void finish_json(Json& gltf, const GltfAdditions& additions) {
   gltf["asset"]["extras"] = {
       {"generator", additions.generator}, {"seed", additions.seed}, {"scene_hash", additions.scene_hash}};
+  restore_node_poses(gltf, additions.node_poses);
   add_cameras(gltf, additions.cameras);
   mark_vertex_views(gltf);
   if (!gltf.contains("extensionsUsed")) return;

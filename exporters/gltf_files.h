@@ -1,6 +1,6 @@
 #pragma once
 // What assimp 5.2's glTF2 writer leaves undone, for gltf_export.cpp: the
-// metadata in asset.extras, cameras, a skin per actor, no extension declared
+// metadata in asset.extras, cameras, nodes' small offsets, a skin per actor, no extension declared
 // that nothing uses, no uninitialised bytes in the buffer, and atomic files.
 
 #include <array>
@@ -23,11 +23,22 @@ struct GltfCamera {
   double yfov = 0.0;                  // [rad] vertical
 };
 
+// A node's own transform in glTF's frame. assimp 5.2 writes none for a
+// transform within 1e-2 of identity in every entry (aiMatrix4x4::IsIdentity's
+// epsilon), which drops offsets under a centimetre: every node's is written
+// again from these.
+struct GltfNodePose {
+  std::string name;
+  std::array<double, 3> translation;  // [m, glTF]
+  std::array<double, 4> rotation;     // quaternion x, y, z, w
+};
+
 // What assimp cannot write itself.
 struct GltfAdditions {
   std::string generator, scene_hash;
   std::uint64_t seed = 0;
   std::vector<GltfCamera> cameras;
+  std::vector<GltfNodePose> node_poses;
 };
 
 // Finishes assimp's output and writes it to `out` through a temporary file:

@@ -29,6 +29,7 @@ add_subdirectory(exporters)
 if(EUGENE_WITH_RENDERER)
   add_subdirectory(render)
 endif()
+add_subdirectory(jobs)
 add_subdirectory(app)
 add_subdirectory(tools)
 

@@ -9,9 +9,12 @@
 #   inspect_animation: {"fps", "frame_range": [first, last], "frames": [...],
 #     "armatures": [{"name", "bones": [...]}],
 #     "skins": [{"name", "vertices", "groups", "rest_bounds": [[min x, y, z], [max x, y, z]]}],
-#     "heads": {BONE: [[x, y, z] per frame]}}
-# heads are posed bone heads [m, Blender world: Z up, as Eugene's]; rest_bounds
-# the box of the skinned mesh before posing, in the same frame.
+#     "heads": {BONE: [[x, y, z] per frame]},
+#     "objects": {OBJECT: [[x, y, z] per frame]}}
+# heads are posed bone heads [m, Blender world: Z up, as Eugene's]; objects
+# the origins of every object that is not an armature or a skinned mesh (a
+# robot's link nodes), in the same frame; rest_bounds the box of the skinned
+# mesh before posing.
 import json
 import sys
 
@@ -53,13 +56,18 @@ def main(argv):
     for s in skins:
         points = numpy.array([list(s.matrix_world @ v.co) for v in s.data.vertices])
         rest_bounds[s.name] = [points.min(axis=0).tolist(), points.max(axis=0).tolist()]
+    plain = [o for o in scene.objects if o.type != "ARMATURE" and o not in skins]
     heads = {}
+    objects = {}
     for frame in frames:
         scene.frame_set(int(frame), subframe=frame - int(frame))
         for armature in armatures:
             for bone in armature.pose.bones:
                 head = armature.matrix_world @ bone.head
                 heads.setdefault(bone.name, []).append([head.x, head.y, head.z])
+        for o in plain:
+            origin = o.matrix_world.translation
+            objects.setdefault(o.name, []).append([origin.x, origin.y, origin.z])
 
     report = {
         "fps": scene.render.fps / scene.render.fps_base,
@@ -76,6 +84,7 @@ def main(argv):
             for s in skins
         ],
         "heads": heads,
+        "objects": objects,
     }
     print("inspect_animation: " + json.dumps(report))
 

@@ -1,4 +1,5 @@
-// eugene robot inspect: what Eugene reads of a URDF file.
+// eugene robot inspect: what Eugene reads of a URDF file; eugene robot
+// export: the robot alone as a GLB, at rest or sweeping its joints.
 
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "core/files.h"
+#include "jobs/robot_preview.h"
 #include "robots/urdf_loader.h"
 
 namespace eugene::app {
@@ -149,6 +151,29 @@ core::Result<int> run_robot_inspect(const Argv& argv) {
   } else {
     std::fputs(text.c_str(), stdout);
   }
+  return 0;
+}
+
+core::Result<int> run_robot_export(const Argv& argv) {
+  const auto args = parse_args(argv, {"-o", "--search-path", "--sweep"}, {});
+  if (!args) return std::unexpected(args.error());
+  if (args->positional.size() != 1 || !args->value("-o"))
+    return core::fail(core::ErrorCode::kUsage,
+                      "robot export needs one URDF file and -o OUT.glb (see eugene --help)");
+  const std::filesystem::path input = args->positional.front(), output = *args->value("-o");
+  if (auto usable = check_output_files({output.string()}, {input}); !usable)
+    return std::unexpected(usable.error());
+  jobs::RobotPreviewSettings settings;
+  settings.search_path = search_path_option(*args);
+  if (const auto sweep = args->value("--sweep")) {
+    auto seconds = parse_number("--sweep", *sweep);
+    if (!seconds) return std::unexpected(seconds.error());
+    if (!(*seconds >= 0.0 && *seconds <= 60.0))
+      return core::fail(core::ErrorCode::kUsage, "--sweep takes 0 to 60 seconds per joint");
+    settings.seconds_per_joint = *seconds;
+  }
+  if (auto written = jobs::write_robot_preview(input, settings, output); !written)
+    return std::unexpected(written.error());
   return 0;
 }
 

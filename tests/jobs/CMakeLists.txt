@@ -1,0 +1,1 @@
+eugene_test_suite(jobs eugene_jobs)
