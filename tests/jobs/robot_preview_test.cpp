@@ -67,10 +67,13 @@ Checked export_and_compare(const fs::path& urdf, const std::vector<fs::path>& se
       const auto& xyz = report["objects"][node][k];
       const core::Vec3 blender(xyz[0].get<double>(), xyz[1].get<double>(), xyz[2].get<double>());
       const double error = (blender - poses[l].translation()).norm();
-      if (error > checked.worst_link_error) checked.worst_link = node + " at frame " + std::to_string(inspected[k]);
+      if (error > checked.worst_link_error)
+        checked.worst_link = node + " at frame " + std::to_string(inspected[k]);
       checked.worst_link_error = std::max(checked.worst_link_error, error);
     }
   }
+  ::testing::Test::RecordProperty("worst_link_error_" + name,
+                                  std::to_string(checked.worst_link_error * 1e6) + " um");
   return checked;
 }
 
