@@ -64,11 +64,14 @@ const Command kCommands[] = {
 )"},
     {{"robot", "export"},
      eugene::app::run_robot_export,
-     R"(  robot export URDF -o OUT.glb [--search-path DIRS] [--sweep S]
+     R"(  robot export URDF -o OUT.glb [--search-path DIRS] [--sweep S] [--trajectory FILE.json]
         The robot alone as a GLB: its links nested as its joints are, with
         their visual meshes and the URDF's colours; at rest (each joint at 0,
         or at its limit nearest 0), or with --sweep each degree of freedom in
-        turn out to its limits and back (±180° at most), S seconds each.
+        turn out to its limits and back (±180° at most), S seconds each or
+        longer where the URDF's velocity limit needs it. --trajectory writes
+        the joint trajectory (names, times, positions, velocities, the
+        largest velocity / limit ratio) as JSON for robot tools to replay.
 )"},
     {{"locomotion"},
      eugene::app::run_locomotion,

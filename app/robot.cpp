@@ -155,14 +155,19 @@ core::Result<int> run_robot_inspect(const Argv& argv) {
 }
 
 core::Result<int> run_robot_export(const Argv& argv) {
-  const auto args = parse_args(argv, {"-o", "--search-path", "--sweep"}, {});
+  const auto args = parse_args(argv, {"-o", "--search-path", "--sweep", "--trajectory"}, {});
   if (!args) return std::unexpected(args.error());
   if (args->positional.size() != 1 || !args->value("-o"))
     return core::fail(core::ErrorCode::kUsage,
                       "robot export needs one URDF file and -o OUT.glb (see eugene --help)");
   const std::filesystem::path input = args->positional.front(), output = *args->value("-o");
-  if (auto usable = check_output_files({output.string()}, {input}); !usable)
-    return std::unexpected(usable.error());
+  std::vector<std::string> outputs{output.string()};
+  std::optional<std::filesystem::path> trajectory;
+  if (const auto file = args->value("--trajectory")) {
+    trajectory = *file;
+    outputs.push_back(*file);
+  }
+  if (auto usable = check_output_files(outputs, {input}); !usable) return std::unexpected(usable.error());
   jobs::RobotPreviewSettings settings;
   settings.search_path = search_path_option(*args);
   if (const auto sweep = args->value("--sweep")) {
@@ -172,7 +177,7 @@ core::Result<int> run_robot_export(const Argv& argv) {
       return core::fail(core::ErrorCode::kUsage, "--sweep takes 0 to 60 seconds per joint");
     settings.seconds_per_joint = *seconds;
   }
-  if (auto written = jobs::write_robot_preview(input, settings, output); !written)
+  if (auto written = jobs::write_robot_preview(input, settings, output, trajectory); !written)
     return std::unexpected(written.error());
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "exporters/gltf_export.h"
+#include "exporters/joint_trajectory.h"
 #include "robots/link_shapes.h"
 #include "robots/urdf_loader.h"
 
@@ -18,14 +19,18 @@ Eigen::VectorXd rest_configuration(const robots::RobotModel& model) {
 std::vector<Eigen::VectorXd> sweep_configurations(const robots::RobotModel& model,
                                                   const RobotPreviewSettings& settings) {
   const Eigen::VectorXd rest = rest_configuration(model);
-  const int per_joint = static_cast<int>(std::lround(settings.seconds_per_joint * settings.fps));
-  if (per_joint < 2 || model.dof_count() == 0) return {rest};
+  if (settings.seconds_per_joint <= 0.0 || model.dof_count() == 0) return {rest};
   const Eigen::VectorXd lower = model.lower_limits(), upper = model.upper_limits();
+  const Eigen::VectorXd velocity = model.velocity_limits();
   std::vector<Eigen::VectorXd> frames;
   for (int d = 0; d < model.dof_count(); ++d) {
     // Half a turn at most each way: a UR5's ±2π would end where it began.
     const double high = std::min(upper[d], rest[d] + core::kPi);
     const double low = std::max(lower[d], rest[d] - core::kPi);
+    // rest + A·sin(2πt/T) peaks at 2πA/T: slow enough for the URDF's limit.
+    const double amplitude = std::max(high - rest[d], rest[d] - low);
+    const double seconds = std::max(settings.seconds_per_joint, 2.0 * core::kPi * amplitude / velocity[d]);
+    const int per_joint = std::max(2, static_cast<int>(std::ceil(seconds * settings.fps)));
     for (int f = 0; f < per_joint; ++f) {
       const double wave = std::sin(2.0 * core::kPi * f / per_joint);
       Eigen::VectorXd q = rest;
@@ -38,8 +43,8 @@ std::vector<Eigen::VectorXd> sweep_configurations(const robots::RobotModel& mode
 }
 
 core::Result<void> write_robot_preview(const std::filesystem::path& urdf,
-                                       const RobotPreviewSettings& settings,
-                                       const std::filesystem::path& out) {
+                                       const RobotPreviewSettings& settings, const std::filesystem::path& out,
+                                       const std::optional<std::filesystem::path>& trajectory) {
   auto model = robots::load_urdf(urdf, {.search_path = settings.search_path});
   if (!model) return std::unexpected(model.error());
   auto visuals = robots::link_shapes(*model, robots::GeometrySet::kVisual);
@@ -52,6 +57,11 @@ core::Result<void> write_robot_preview(const std::filesystem::path& urdf,
       model->name, &*model, std::move(*visuals), {}, sweep_configurations(*model, settings)};
   robot.root_track.assign(robot.configurations.size(), core::Transform::Identity());
   scene.robots.push_back(std::move(robot));
+  if (trajectory) {
+    auto written = exporters::write_joint_trajectory(*model, scene.robots.front().configurations,
+                                                     settings.fps, *trajectory);
+    if (!written) return written;
+  }
   return exporters::write_gltf(scene, out, exporters::GltfFormat::kGlb);
 }
 

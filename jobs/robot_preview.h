@@ -5,6 +5,7 @@
 // (`eugene robot export`).
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "core/error.h"
@@ -14,9 +15,10 @@ namespace eugene::jobs {
 
 struct RobotPreviewSettings {
   std::vector<std::filesystem::path> search_path;  // for the URDF's meshes (robots::UrdfLoadOptions)
-  // [s] per degree of freedom: out to its upper limit, back through rest to
-  // the lower one and back to rest (half a turn at most each way); 0 writes
-  // one frame at rest.
+  // [s] per degree of freedom, at least: out to its upper limit, back through
+  // rest to the lower one and back to rest (half a turn at most each way),
+  // slower where the URDF's velocity limit needs it; 0 writes one frame at
+  // rest.
   double seconds_per_joint = 0.0;
   double fps = 30.0;  // [frames/s]
 };
@@ -28,11 +30,12 @@ Eigen::VectorXd rest_configuration(const robots::RobotModel& model);
 std::vector<Eigen::VectorXd> sweep_configurations(const robots::RobotModel& model,
                                                   const RobotPreviewSettings& settings);
 
-// Reads the URDF and its visual meshes and writes `out` (GLB) atomically.
+// Reads the URDF and its visual meshes and writes `out` (GLB) atomically,
+// and the sweep's joint trajectory (exporters/joint_trajectory.h) when asked.
 // The URDF's and the meshes' errors as robots::load_urdf and link_shapes
-// give them; kCannotWrite when `out` cannot be written.
+// give them; kCannotWrite when an output cannot be written.
 core::Result<void> write_robot_preview(const std::filesystem::path& urdf,
-                                       const RobotPreviewSettings& settings,
-                                       const std::filesystem::path& out);
+                                       const RobotPreviewSettings& settings, const std::filesystem::path& out,
+                                       const std::optional<std::filesystem::path>& trajectory = std::nullopt);
 
 }  // namespace eugene::jobs

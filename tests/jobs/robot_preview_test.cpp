@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "exporters/joint_trajectory.h"
 #include "robots/forward_kinematics.h"
 #include "robots/urdf_loader.h"
 #include "tests/exporters/client_support.h"
@@ -97,21 +98,42 @@ TEST(RobotPreview, Ur5AndPr2MoveInBlenderAsTheirForwardKinematics) {
   EXPECT_LE(pr2.worst_link_error, 1e-3) << "[m] " << pr2.worst_link;
 }
 
-TEST(RobotPreview, TheSweepGoesToEachLimitAndBackToRest) {
+TEST(RobotPreview, TheSweepGoesToEachLimitAndBackToRestWithinTheVelocityLimits) {
   auto model = robots::load_urdf(testing::test_data("urdf/two_link_arm.urdf"));
   ASSERT_TRUE(model);
   RobotPreviewSettings settings;
   settings.seconds_per_joint = 2.0;
   const auto frames = sweep_configurations(*model, settings);
-  ASSERT_EQ(frames.size(), 3u * 60u + 1u);
+  // The shoulder swings ±3 rad at 2 rad/s at most: 2π·3/2 s, longer than 2 s;
+  // the elbow (no velocity limit) and the slide (0.1 m at 0.5 m/s) take 2 s.
+  const int shoulder = static_cast<int>(std::ceil(2 * core::kPi * 3.0 / 2.0 * 30.0));
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(shoulder + 60 + 60 + 1));
   const Eigen::VectorXd rest = rest_configuration(*model);
   EXPECT_TRUE(frames.front().isApprox(rest) && frames.back().isApprox(rest));
-  // The slide (index 2, 0 .. 0.1 m) reaches its upper limit at a quarter of its turn.
-  EXPECT_NEAR(frames[120 + 15][2], 0.1, 1e-12);
+  // The slide (0 .. 0.1 m) reaches its upper limit at a quarter of its turn.
+  EXPECT_NEAR(frames[static_cast<std::size_t>(shoulder + 60 + 15)][2], 0.1, 1e-12);
   for (const Eigen::VectorXd& q : frames) {
     EXPECT_TRUE((q.array() >= model->lower_limits().array() - 1e-12).all());
     EXPECT_TRUE((q.array() <= model->upper_limits().array() + 1e-12).all());
   }
+  const auto ratio = exporters::largest_velocity_ratio(*model, exporters::joint_velocities(frames, 30.0));
+  EXPECT_LE(ratio.ratio, 1.0);
+}
+
+TEST(RobotPreview, TheTrajectoryFileOfAPr2SweepKeepsEveryVelocityWithinItsLimit) {
+  EUGENE_REQUIRE_SHARED();
+  const fs::path pr2 = testing::shared_dir() / "assets-ref/robots/pr2";
+  const fs::path dir = testing::temp_dir("robot_preview_trajectory");
+  const auto exported = testing::eugene(
+      "robot export " + testing::quoted(pr2 / "robots/pr2_description/urdf/pr2.urdf") + " --search-path " +
+          testing::quoted(pr2) + " --sweep 0.5 -o " + testing::quoted(dir / "pr2.glb") + " --trajectory " +
+          testing::quoted(dir / "pr2.json"),
+      "robot_export_trajectory");
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  const auto trajectory = nlohmann::json::parse(testing::slurp(dir / "pr2.json"));
+  EXPECT_EQ(trajectory["joints"].size(), 20u);
+  EXPECT_GT(trajectory["largest_velocity_ratio"]["ratio"].get<double>(), 0.9);
+  EXPECT_LE(trajectory["largest_velocity_ratio"]["ratio"].get<double>(), 1.0);
 }
 
 TEST(RobotPreview, ABadUrdfIsRefusedAndWritesNothing) {
