@@ -194,7 +194,10 @@ class RoleFinder {
       if (joint < 0) missing.push_back(role);
     };
     require(roles.pelvis, "pelvis");
-    require(roles.neck, "neck");
+    // A head on the chest, without a neck joint, needs none.
+    const bool head_on_chest =
+        roles.head >= 0 && !roles.spine.empty() && parent_of(roles.head) == roles.spine.back();
+    if (!head_on_chest) require(roles.neck, "neck");
     require(roles.head, "head");
     for (auto [leg_roles, side] : {std::pair{&roles.left_leg, "left"}, {&roles.right_leg, "right"}}) {
       require(leg_roles->hip, std::string(side) + "_hip");
@@ -323,6 +326,13 @@ class RoleFinder {
     return -1;
   }
 
+  // Whether both arms (clavicle, or shoulder without one) hang from `joint`.
+  bool holds_the_arms(const JointRoles& roles, int joint) const {
+    const auto root = [](const ArmRoles& arm) { return arm.clavicle >= 0 ? arm.clavicle : arm.shoulder; };
+    const int left = root(roles.left_arm), right = root(roles.right_arm);
+    return left >= 0 && right >= 0 && parent_of(left) == joint && parent_of(right) == joint;
+  }
+
   core::Result<void> trunk(JointRoles& roles) const {
     // The pelvis is where the legs meet; names only decide when a leg is missing.
     core::Result<void> ok = assign(roles.pelvis, "pelvis", [&] {
@@ -356,7 +366,10 @@ class RoleFinder {
         for (int j : chain) {
           if (names_[j].side == Side::kCentre && names_[j].base.starts_with("neck")) return j;
         }
-        return chain.empty() ? -1 : chain.back();
+        // No joint named neck: the head's parent is the neck, unless the arms
+        // hang from it too; then it is the chest and the head sits on it.
+        if (chain.empty() || holds_the_arms(roles, chain.back())) return -1;
+        return chain.back();
       });
     }
     if (!ok) return ok;

@@ -45,8 +45,8 @@ struct ArmRoles {
 
 struct JointRoles {
   int pelvis = -1;
-  std::vector<int> spine;  // pelvis child to chest, root-to-tip order, may be empty
-  int neck = -1, head = -1;
+  std::vector<int> spine;    // pelvis child to chest, root-to-tip order, may be empty
+  int neck = -1, head = -1;  // neck -1 when the head sits on the chest that carries the arms
   LegRoles left_leg, right_leg;
   ArmRoles left_arm, right_arm;
 };

@@ -331,6 +331,49 @@ TEST(FindRoles, ArmWithoutClavicleLeavesItUnset) {
   EXPECT_EQ(roles->left_leg.toe, -1);
 }
 
+// Spine carries the shoulders and the head, and there is no neck joint: the
+// spine is Spine, and no joint is taken for a neck.
+TEST(FindRoles, AHeadOnTheChestHasNoNeck) {
+  Names names = {{"Hips", ""}, {"Spine", "Hips"}, {"Head", "Spine"}};
+  for (std::string s : {"Left", "Right"}) {
+    names.insert(names.end(), {{s + "Shoulder", "Spine"},
+                               {s + "Arm", s + "Shoulder"},
+                               {s + "ForeArm", s + "Arm"},
+                               {s + "Hand", s + "ForeArm"},
+                               {s + "UpLeg", "Hips"},
+                               {s + "Leg", s + "UpLeg"},
+                               {s + "Foot", s + "Leg"}});
+  }
+  const Skeleton skeleton = make_skeleton(names);
+  const auto roles = find_roles(skeleton);
+  ASSERT_TRUE(roles.has_value()) << roles.error().what();
+  EXPECT_EQ(roles->spine, std::vector<int>{skeleton.find("Spine")});
+  EXPECT_EQ(roles->neck, -1);
+  EXPECT_EQ(roles->head, skeleton.find("Head"));
+  EXPECT_EQ(roles->left_arm.clavicle, skeleton.find("LeftShoulder"));
+}
+
+// With a neck joint between the chest and the head, that joint is the neck
+// even when the arms hang from the chest.
+TEST(FindRoles, ANeckBetweenChestAndHeadIsTheNeck) {
+  Names names = {
+      {"Hips", ""}, {"Spine", "Hips"}, {"Spine1", "Spine"}, {"Throat", "Spine1"}, {"Head", "Throat"}};
+  for (std::string s : {"Left", "Right"}) {
+    names.insert(names.end(), {{s + "Shoulder", "Spine1"},
+                               {s + "Arm", s + "Shoulder"},
+                               {s + "ForeArm", s + "Arm"},
+                               {s + "Hand", s + "ForeArm"},
+                               {s + "UpLeg", "Hips"},
+                               {s + "Leg", s + "UpLeg"},
+                               {s + "Foot", s + "Leg"}});
+  }
+  const Skeleton skeleton = make_skeleton(names);
+  const auto roles = find_roles(skeleton);
+  ASSERT_TRUE(roles.has_value()) << roles.error().what();
+  EXPECT_EQ(roles->spine, (std::vector<int>{skeleton.find("Spine"), skeleton.find("Spine1")}));
+  EXPECT_EQ(roles->neck, skeleton.find("Throat"));
+}
+
 TEST(FindRoles, MappingOverridesWinAndDeriveTheRest) {
   // A skeleton whose legs no scheme names: the mapping gives the ankles and
   // the knees and hips follow from the hierarchy.
@@ -351,7 +394,9 @@ TEST(FindRoles, MappingOverridesWinAndDeriveTheRest) {
   EXPECT_EQ(roles.at("left_hip"), "LeftB1");
   EXPECT_EQ(roles.at("pelvis"), "Hips");
   EXPECT_EQ(roles.at("head"), "Neck");
-  EXPECT_EQ(roles.at("neck"), "Spine");
+  // Spine carries the arms and the head: it is the spine, not a neck (issue 13).
+  EXPECT_EQ(roles.at("spine"), "Spine");
+  EXPECT_FALSE(roles.contains("neck"));
 }
 
 TEST(FindRoles, MissingRolesAreAllListed) {
