@@ -165,11 +165,15 @@ Joint to_joint(const urdf::Joint& source, const urdf_document::JointElement& ele
 Result<RobotModel> load_urdf(const fs::path& file, const UrdfLoadOptions& options) {
   auto text = core::read_file(file, options.max_file_bytes);
   if (!text) return std::unexpected(text.error());
+  return parse_urdf(*text, file, options);
+}
+
+Result<RobotModel> parse_urdf(const std::string& text, const fs::path& file, const UrdfLoadOptions& options) {
   scenes::ResourceRoots roots{file.parent_path(), "URDF file", options.search_path, true};
-  auto document = urdf_document::read(*text, file, roots, {});
+  auto document = urdf_document::read(text, file, roots, {});
   if (!document) return std::unexpected(document.error());
   std::string urdfdom_error;
-  const urdf::ModelInterfaceSharedPtr source = parse_with_urdfdom(*text, urdfdom_error);
+  const urdf::ModelInterfaceSharedPtr source = parse_with_urdfdom(text, urdfdom_error);
   if (!source) return core::bad_input(file.string(), document->robot_line, "urdfdom: " + urdfdom_error);
 
   RobotModel model;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "core/error.h"
@@ -26,5 +27,10 @@ struct UrdfLoadOptions {
 // without limits, lower > upper, a non-finite number, a zero axis, a bad
 // mimic, a bad geometry or a mesh outside the allowed folders.
 core::Result<RobotModel> load_urdf(const std::filesystem::path& file, const UrdfLoadOptions& options = {});
+
+// The same from the file's text; `file` names it in errors and is where
+// relative mesh paths start.
+core::Result<RobotModel> parse_urdf(const std::string& text, const std::filesystem::path& file,
+                                    const UrdfLoadOptions& options = {});
 
 }  // namespace eugene::robots
