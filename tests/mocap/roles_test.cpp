@@ -331,12 +331,10 @@ TEST(FindRoles, ArmWithoutClavicleLeavesItUnset) {
   EXPECT_EQ(roles->left_leg.toe, -1);
 }
 
-// Spine carries the shoulders and the head, and there is no neck joint: the
-// spine is Spine, and no joint is taken for a neck.
-TEST(FindRoles, AHeadOnTheChestHasNoNeck) {
-  Names names = {{"Hips", ""}, {"Spine", "Hips"}, {"Head", "Spine"}};
+// Arms with clavicles hanging from `chest`, legs from Hips.
+void add_limbs(Names& names, const std::string& chest) {
   for (std::string s : {"Left", "Right"}) {
-    names.insert(names.end(), {{s + "Shoulder", "Spine"},
+    names.insert(names.end(), {{s + "Shoulder", chest},
                                {s + "Arm", s + "Shoulder"},
                                {s + "ForeArm", s + "Arm"},
                                {s + "Hand", s + "ForeArm"},
@@ -344,6 +342,13 @@ TEST(FindRoles, AHeadOnTheChestHasNoNeck) {
                                {s + "Leg", s + "UpLeg"},
                                {s + "Foot", s + "Leg"}});
   }
+}
+
+// Spine carries the shoulders and the head, and there is no neck joint: the
+// spine is Spine, and no joint is taken for a neck.
+TEST(FindRoles, AHeadOnTheChestHasNoNeck) {
+  Names names = {{"Hips", ""}, {"Spine", "Hips"}, {"Head", "Spine"}};
+  add_limbs(names, "Spine");
   const Skeleton skeleton = make_skeleton(names);
   const auto roles = find_roles(skeleton);
   ASSERT_TRUE(roles.has_value()) << roles.error().what();
@@ -358,15 +363,7 @@ TEST(FindRoles, AHeadOnTheChestHasNoNeck) {
 TEST(FindRoles, ANeckBetweenChestAndHeadIsTheNeck) {
   Names names = {
       {"Hips", ""}, {"Spine", "Hips"}, {"Spine1", "Spine"}, {"Throat", "Spine1"}, {"Head", "Throat"}};
-  for (std::string s : {"Left", "Right"}) {
-    names.insert(names.end(), {{s + "Shoulder", "Spine1"},
-                               {s + "Arm", s + "Shoulder"},
-                               {s + "ForeArm", s + "Arm"},
-                               {s + "Hand", s + "ForeArm"},
-                               {s + "UpLeg", "Hips"},
-                               {s + "Leg", s + "UpLeg"},
-                               {s + "Foot", s + "Leg"}});
-  }
+  add_limbs(names, "Spine1");
   const Skeleton skeleton = make_skeleton(names);
   const auto roles = find_roles(skeleton);
   ASSERT_TRUE(roles.has_value()) << roles.error().what();
