@@ -1,6 +1,7 @@
 // eugene robot inspect: what Eugene reads of a URDF file; eugene robot
 // export: the robot alone as a GLB, at rest or sweeping its joints.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -44,6 +45,16 @@ std::string limit_text(double value) {
   if (!std::isfinite(value)) return value < 0 ? "-inf" : "inf";
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+// snprintf into a string of the size the text needs (names can be long).
+template <class... Values>
+std::string format(const char* pattern, Values... values) {
+  const int size = std::snprintf(nullptr, 0, pattern, values...);
+  std::string text(static_cast<std::size_t>(std::max(size, 0)) + 1, '\0');
+  std::snprintf(text.data(), text.size(), pattern, values...);
+  text.pop_back();
   return text;
 }
 
@@ -101,32 +112,26 @@ ordered_json robot_json(const RobotModel& model) {
 std::string robot_text(const RobotModel& model) {
   const Counts counts = count(model);
   std::string text = model.file.string() + "\n";
-  char line[256];
-  std::snprintf(
-      line, sizeof line,
+  text += format(
       "  robot      %s, root link %s\n  links      %zu (%.2f kg), joints %zu, %d degrees of freedom\n"
       "  geometry   %d visual, %d collision (%d meshes)\n",
       model.name.c_str(), model.links[static_cast<std::size_t>(model.root_link)].name.c_str(),
       model.links.size(), counts.mass, model.joints.size(), model.dof_count(), counts.visuals,
       counts.collisions, counts.meshes);
-  text += line;
   text += "      #  joint                           type         lower      upper   velocity     effort\n";
   for (int d = 0; d < model.dof_count(); ++d) {
     const Joint& joint =
         model.joints[static_cast<std::size_t>(model.dof_joints[static_cast<std::size_t>(d)])];
-    std::snprintf(line, sizeof line, "    %3d  %-30s  %-10s  %9s  %9s  %9s  %9s\n", d, joint.name.c_str(),
-                  type_name(joint.type), limit_text(joint.limits.lower).c_str(),
-                  limit_text(joint.limits.upper).c_str(), limit_text(joint.limits.velocity).c_str(),
-                  limit_text(joint.limits.effort).c_str());
-    text += line;
+    text +=
+        format("    %3d  %-30s  %-10s  %9s  %9s  %9s  %9s\n", d, joint.name.c_str(), type_name(joint.type),
+               limit_text(joint.limits.lower).c_str(), limit_text(joint.limits.upper).c_str(),
+               limit_text(joint.limits.velocity).c_str(), limit_text(joint.limits.effort).c_str());
   }
   for (const Joint& joint : model.joints) {
     if (!joint.mimic) continue;
-    std::snprintf(line, sizeof line, "  mimic      %s = %.4g * %s + %.4g\n", joint.name.c_str(),
-                  joint.mimic->multiplier,
-                  model.joints[static_cast<std::size_t>(joint.mimic->joint)].name.c_str(),
-                  joint.mimic->offset);
-    text += line;
+    text +=
+        format("  mimic      %s = %.4g * %s + %.4g\n", joint.name.c_str(), joint.mimic->multiplier,
+               model.joints[static_cast<std::size_t>(joint.mimic->joint)].name.c_str(), joint.mimic->offset);
   }
   return text;
 }

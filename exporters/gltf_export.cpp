@@ -36,69 +36,6 @@ Transform local_transform(const mocap::Pose& pose, int joint) {
   return t;
 }
 
-// Why the description cannot be exported, or empty.
-std::string check(const ExportScene& scene) {
-  if (!(scene.fps > 0.0) || !std::isfinite(scene.fps)) return "the frame rate must be positive";
-  std::set<std::string> names{scene.name, scene.name + ":animation", "environment"};
-  std::string clash;
-  const auto name = [&](const std::string& n) {
-    if (n.empty()) clash = "an empty name";
-    if (!names.insert(n).second && clash.empty()) clash = "the name '" + n + "' twice";
-  };
-  for (const ExportActor& actor : scene.actors) {
-    name(actor.name);
-    name(actor.name + ":body");
-    if (actor.skeleton == nullptr || actor.clip == nullptr)
-      return "actor '" + actor.name + "' has no skeleton or clip";
-    const mocap::Skeleton& s = *actor.skeleton;
-    for (const mocap::Joint& joint : s.joints) name(actor.name + ":" + joint.name);
-    if (actor.clip->frames.empty()) return "actor '" + actor.name + "' has no frames";
-    if (std::abs(actor.clip->fps - scene.fps) > 1e-9 * scene.fps)
-      return "actor '" + actor.name + "' is at " + std::to_string(actor.clip->fps) + " fps, the scene at " +
-             std::to_string(scene.fps);
-    for (const mocap::Pose& pose : actor.clip->frames) {
-      if (pose.translations.size() != s.joints.size() || pose.rotations.size() != s.joints.size())
-        return "actor '" + actor.name + "' has frames of another skeleton";
-      for (std::size_t j = 0; j < s.joints.size(); ++j)
-        if (!pose.translations[j].allFinite() || !pose.rotations[j].coeffs().allFinite())
-          return "actor '" + actor.name + "' has a non-finite pose";
-    }
-    const BodyMesh& m = actor.mesh;
-    if (m.bind_pose.size() != s.joints.size() || m.influences.size() != m.positions.size() ||
-        m.normals.size() != m.positions.size())
-      return "actor '" + actor.name + "' has a body of another skeleton";
-    for (const auto& influences : m.influences)
-      for (const Influence& i : influences)
-        if (i.joint < 0 || i.joint >= s.size())
-          return "actor '" + actor.name + "' has a body of another skeleton";
-  }
-  for (const ExportRobot& robot : scene.robots) {
-    if (const std::string reason = check_robot(robot, name); !reason.empty()) return reason;
-  }
-  if (scene.object) {
-    name(scene.object->name);
-    for (const scenes::Body& part : scene.object->parts) {
-      name(scene.object->name + ":" + part.name);
-      if (const auto reason = scenes::validate(part.shape)) return "part '" + part.name + "': " + *reason;
-    }
-    if (scene.object->track.empty()) return "object '" + scene.object->name + "' has no track";
-    for (const Transform& t : scene.object->track)
-      if (!t.matrix().allFinite()) return "object '" + scene.object->name + "' has a non-finite pose";
-  }
-  for (const scenes::Body& body : scene.environment) {
-    name(body.name);
-    if (const auto reason = scenes::validate(body.shape)) return "body '" + body.name + "': " + *reason;
-  }
-  for (const scenes::Camera& camera : scene.cameras) {
-    name(camera.name);
-    if (!camera.eye.allFinite() || !camera.target.allFinite() || (camera.target - camera.eye).norm() < 1e-9 ||
-        !(camera.fov > 0.0 && camera.fov < core::kPi))
-      return "camera '" + camera.name + "' has no view (eye, target, field of view)";
-  }
-  if (!clash.empty()) return "the scene has " + clash;
-  return {};
-}
-
 std::unique_ptr<aiScene> build(const ExportScene& scene) {
   SceneBuilder b;
   std::vector<aiNode*> top;
@@ -220,8 +157,70 @@ void collect_node_poses(const aiNode& node, std::vector<GltfNodePose>& poses) {
 
 }  // namespace
 
+std::string export_problem(const ExportScene& scene) {
+  if (!(scene.fps > 0.0) || !std::isfinite(scene.fps)) return "the frame rate must be positive";
+  std::set<std::string> names{scene.name, scene.name + ":animation", "environment"};
+  std::string clash;
+  const auto name = [&](const std::string& n) {
+    if (n.empty()) clash = "an empty name";
+    if (!names.insert(n).second && clash.empty()) clash = "the name '" + n + "' twice";
+  };
+  for (const ExportActor& actor : scene.actors) {
+    name(actor.name);
+    name(actor.name + ":body");
+    if (actor.skeleton == nullptr || actor.clip == nullptr)
+      return "actor '" + actor.name + "' has no skeleton or clip";
+    const mocap::Skeleton& s = *actor.skeleton;
+    for (const mocap::Joint& joint : s.joints) name(actor.name + ":" + joint.name);
+    if (actor.clip->frames.empty()) return "actor '" + actor.name + "' has no frames";
+    if (std::abs(actor.clip->fps - scene.fps) > 1e-9 * scene.fps)
+      return "actor '" + actor.name + "' is at " + std::to_string(actor.clip->fps) + " fps, the scene at " +
+             std::to_string(scene.fps);
+    for (const mocap::Pose& pose : actor.clip->frames) {
+      if (pose.translations.size() != s.joints.size() || pose.rotations.size() != s.joints.size())
+        return "actor '" + actor.name + "' has frames of another skeleton";
+      for (std::size_t j = 0; j < s.joints.size(); ++j)
+        if (!pose.translations[j].allFinite() || !pose.rotations[j].coeffs().allFinite())
+          return "actor '" + actor.name + "' has a non-finite pose";
+    }
+    const BodyMesh& m = actor.mesh;
+    if (m.bind_pose.size() != s.joints.size() || m.influences.size() != m.positions.size() ||
+        m.normals.size() != m.positions.size())
+      return "actor '" + actor.name + "' has a body of another skeleton";
+    for (const auto& influences : m.influences)
+      for (const Influence& i : influences)
+        if (i.joint < 0 || i.joint >= s.size())
+          return "actor '" + actor.name + "' has a body of another skeleton";
+  }
+  for (const ExportRobot& robot : scene.robots) {
+    if (const std::string reason = check_robot(robot, name); !reason.empty()) return reason;
+  }
+  if (scene.object) {
+    name(scene.object->name);
+    for (const scenes::Body& part : scene.object->parts) {
+      name(scene.object->name + ":" + part.name);
+      if (const auto reason = scenes::validate(part.shape)) return "part '" + part.name + "': " + *reason;
+    }
+    if (scene.object->track.empty()) return "object '" + scene.object->name + "' has no track";
+    for (const Transform& t : scene.object->track)
+      if (!t.matrix().allFinite()) return "object '" + scene.object->name + "' has a non-finite pose";
+  }
+  for (const scenes::Body& body : scene.environment) {
+    name(body.name);
+    if (const auto reason = scenes::validate(body.shape)) return "body '" + body.name + "': " + *reason;
+  }
+  for (const scenes::Camera& camera : scene.cameras) {
+    name(camera.name);
+    if (!camera.eye.allFinite() || !camera.target.allFinite() || (camera.target - camera.eye).norm() < 1e-9 ||
+        !(camera.fov > 0.0 && camera.fov < core::kPi))
+      return "camera '" + camera.name + "' has no view (eye, target, field of view)";
+  }
+  if (!clash.empty()) return "the scene has " + clash;
+  return {};
+}
+
 core::Result<void> write_gltf(const ExportScene& scene, const fs::path& out, GltfFormat format) {
-  if (const std::string reason = check(scene); !reason.empty())
+  if (const std::string reason = export_problem(scene); !reason.empty())
     return core::fail(core::ErrorCode::kInternal, "cannot export: " + reason, out.string());
   try {
     const std::unique_ptr<aiScene> ai = build(scene);

@@ -45,6 +45,10 @@ namespace eugene::exporters {
 
 enum class GltfFormat { kGlb, kGltf };
 
+// Why the description cannot be exported (duplicate or empty names, missing
+// or non-finite frames, frame rates, shapes), or empty when it can.
+std::string export_problem(const ExportScene& scene);
+
 // Writes `out` (and, for kGltf, the buffer "<stem>.bin" beside it) through a
 // temporary file and a rename, so a failure leaves no file at `out`.
 // kInternal when the description is inconsistent (missing clip, frame sizes,

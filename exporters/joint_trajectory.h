@@ -35,8 +35,8 @@ std::vector<Eigen::VectorXd> joint_velocities(const std::vector<Eigen::VectorXd>
 VelocityRatio largest_velocity_ratio(const robots::RobotModel& model,
                                      const std::vector<Eigen::VectorXd>& velocities);
 
-// Writes the file atomically; kInternal for configurations of another model
-// or a non-positive fps, kCannotWrite when it cannot be written.
+// Writes the file atomically; kInternal for no configurations, ones of
+// another model or a non-positive fps; kCannotWrite when it cannot be written.
 core::Result<void> write_joint_trajectory(const robots::RobotModel& model,
                                           const std::vector<Eigen::VectorXd>& configurations, double fps,
                                           const std::filesystem::path& out);

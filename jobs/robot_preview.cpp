@@ -10,6 +10,15 @@
 
 namespace eugene::jobs {
 
+namespace {
+
+// [s] A joint slower than this over its range is swept faster than its
+// velocity limit (the trajectory file's largest ratio shows it): a URDF's
+// 1e-4 rad/s would otherwise make millions of frames.
+constexpr double kLongestJointSweep = 300.0;
+
+}  // namespace
+
 Eigen::VectorXd rest_configuration(const robots::RobotModel& model) {
   return Eigen::VectorXd::Zero(model.dof_count())
       .cwiseMax(model.lower_limits())
@@ -29,7 +38,8 @@ std::vector<Eigen::VectorXd> sweep_configurations(const robots::RobotModel& mode
     const double low = std::max(lower[d], rest[d] - core::kPi);
     // rest + A·sin(2πt/T) peaks at 2πA/T: slow enough for the URDF's limit.
     const double amplitude = std::max(high - rest[d], rest[d] - low);
-    const double seconds = std::max(settings.seconds_per_joint, 2.0 * core::kPi * amplitude / velocity[d]);
+    const double seconds = std::clamp(2.0 * core::kPi * amplitude / velocity[d], settings.seconds_per_joint,
+                                      std::max(settings.seconds_per_joint, kLongestJointSweep));
     const int per_joint = std::max(2, static_cast<int>(std::ceil(seconds * settings.fps)));
     for (int f = 0; f < per_joint; ++f) {
       const double wave = std::sin(2.0 * core::kPi * f / per_joint);
@@ -57,12 +67,21 @@ core::Result<void> write_robot_preview(const std::filesystem::path& urdf,
       model->name, &*model, std::move(*visuals), {}, sweep_configurations(*model, settings)};
   robot.root_track.assign(robot.configurations.size(), core::Transform::Identity());
   scene.robots.push_back(std::move(robot));
+  // Names are the URDF's: one the export cannot take is the file's fault.
+  if (const std::string problem = exporters::export_problem(scene); !problem.empty())
+    return core::bad_input(urdf.string(), 0, "cannot export the robot: " + problem);
+  if (auto written = exporters::write_gltf(scene, out, exporters::GltfFormat::kGlb); !written) return written;
   if (trajectory) {
     auto written = exporters::write_joint_trajectory(*model, scene.robots.front().configurations,
                                                      settings.fps, *trajectory);
-    if (!written) return written;
+    if (!written) {
+      // Both outputs or neither.
+      std::error_code ignored;
+      std::filesystem::remove(out, ignored);
+      return written;
+    }
   }
-  return exporters::write_gltf(scene, out, exporters::GltfFormat::kGlb);
+  return {};
 }
 
 }  // namespace eugene::jobs

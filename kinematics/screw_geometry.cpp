@@ -31,19 +31,20 @@ std::optional<double> turn_about(const core::Vec3& u, const core::Vec3& x, const
 }
 
 std::optional<double> safe_acos(double value) {
-  if (std::abs(value) > 1.0 + kEdge) return std::nullopt;
+  if (!(std::abs(value) <= 1.0 + kEdge)) return std::nullopt;  // NaN too
   return std::acos(std::clamp(value, -1.0, 1.0));
 }
 
 std::optional<double> within(double theta, double reference, double lower, double upper) {
+  if (!std::isfinite(theta)) return std::nullopt;
   const double turn = 2.0 * core::kPi;
-  const double nearest = theta + turn * std::round((reference - theta) / turn);
-  std::optional<double> best;
-  for (double candidate : {nearest, nearest - turn, nearest + turn}) {
-    if (candidate < lower - 1e-12 || candidate > upper + 1e-12) continue;
-    if (!best || std::abs(candidate - reference) < std::abs(*best - reference)) best = candidate;
-  }
-  return best;
+  // θ + 2πk for the k nearest the reference's among those inside the limits.
+  double k = std::round((reference - theta) / turn);
+  if (std::isfinite(lower)) k = std::max(k, std::ceil((lower - 1e-12 - theta) / turn));
+  if (std::isfinite(upper)) k = std::min(k, std::floor((upper + 1e-12 - theta) / turn));
+  const double candidate = theta + turn * k;
+  if (candidate < lower - 1e-12 || candidate > upper + 1e-12) return std::nullopt;
+  return candidate;
 }
 
 }  // namespace eugene::kinematics::screw

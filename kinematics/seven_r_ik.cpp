@@ -111,6 +111,7 @@ Transform SevenRIk::forward(const SevenJoints& q) const {
 std::vector<SevenJoints> SevenRIk::solve_at_roll(const Transform& target, double roll,
                                                  const SevenJoints& reference) const {
   std::vector<SevenJoints> solutions;
+  if (!target.matrix().allFinite() || !std::isfinite(roll)) return solutions;
   const Vec3 to_wrist = target * wrist_tool_ - foot_;
   const Vec3 d(x_.dot(to_wrist), y_.dot(to_wrist), z_.dot(to_wrist));  // in joint 1's frame
   const double theta3 = sign3_ * roll;
@@ -203,15 +204,20 @@ std::optional<SevenJoints> SevenRIk::solve_nearest(const Transform& target,
                                                    const SevenJoints& previous) const {
   // Beyond the arm's full stretch no roll helps.
   const double stretch = std::abs(offset_) + std::abs(upper_arm_) + std::abs(forearm_);
-  if ((target * wrist_tool_ - foot_).norm() > stretch + 1e-9) return std::nullopt;
-  const double lower = std::max(arm_.lower[2], previous[2] - 2 * core::kPi);
-  const double upper = std::min(arm_.upper[2], previous[2] + 2 * core::kPi);
-  const double start = std::clamp(previous[2], lower, upper);
+  if (!target.matrix().allFinite() || !((target * wrist_tool_ - foot_).norm() <= stretch + 1e-9))
+    return std::nullopt;
+  // From the previous roll brought within the limits, a turn each way at most.
+  const double start = std::clamp(previous[2], arm_.lower[2], arm_.upper[2]);
+  const double lower = std::max(arm_.lower[2], start - 2 * core::kPi);
+  const double upper = std::min(arm_.upper[2], start + 2 * core::kPi);
   // Outward from the previous roll; a pose whose feasible rolls are a sliver
   // narrower than the coarse step is found by the fine one.
-  for (const double step : {kRollStep, kRollStep / 25}) {
+  constexpr int kFine = 25;  // fine steps per coarse one
+  for (const int per_coarse : {1, kFine}) {
+    const double step = kRollStep / per_coarse;
     const int steps = static_cast<int>(std::ceil(std::max(start - lower, upper - start) / step));
     for (int k = 0; k <= steps; ++k) {
+      if (per_coarse == kFine && k % kFine == 0) continue;  // tried on the coarse grid
       for (const double sign : {1.0, -1.0}) {
         if (k == 0 && sign < 0) continue;
         const double roll = start + sign * k * step;

@@ -14,7 +14,6 @@ namespace {
 using core::Transform;
 using core::Vec3;
 using screw::kAxisTolerance;
-using screw::kEdge;
 using screw::kMeetTolerance;
 using screw::rotation_about;
 using screw::safe_acos;
@@ -91,6 +90,7 @@ Transform SixRIk::forward(const SixJoints& q) const {
 
 std::vector<SixJoints> SixRIk::solve_all(const Transform& target, const SixJoints& reference) const {
   std::vector<SixJoints> solutions;
+  if (!target.matrix().allFinite()) return solutions;
   const SixRArm& arm = arm_;
   const Vec3 e = arm.axis[0].cross(n_);
   const Vec3 w = target * w56_tool_;

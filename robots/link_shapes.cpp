@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 
 #include "scenes/mesh_import.h"
 
@@ -48,6 +49,10 @@ core::Result<std::vector<LinkShape>> link_shapes(const RobotModel& model, Geomet
           }
           scenes::TriangleMesh mesh = found->second;
           for (core::Vec3& vertex : mesh.vertices) vertex = vertex.cwiseProduct(geometry.scale);
+          // A mirroring scale turns the triangles inside out: wind them back.
+          if (geometry.scale.prod() < 0.0) {
+            for (auto& triangle : mesh.triangles) std::swap(triangle[1], triangle[2]);
+          }
           shape.body.shape = std::move(mesh);
           break;
         }

@@ -41,7 +41,8 @@ struct Joint {
   int child_link = -1;
   // The child link's frame in the parent link's frame at position 0 [m].
   core::Transform origin = core::Transform::Identity();
-  core::Vec3 axis = core::Vec3::UnitX();  // unit, in the child link's frame (= the joint frame)
+  core::Vec3 axis =
+      core::Vec3::UnitX();  // unit, in the child link's frame (= the joint frame); unused when fixed
   JointLimits limits;
   std::optional<Mimic> mimic;
   int dof = -1;  // index in a configuration vector; -1 for fixed and mimic joints

@@ -31,8 +31,34 @@ std::string shortest(double value) {
   return text.str();
 }
 
+// Valid UTF-8 without control characters: names go into JSON and glTF, and
+// a CR that tinyxml2 reads as LF would make two parsers see two names.
+bool printable_utf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const int length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (length == 0 || i + static_cast<std::size_t>(length) > text.size() ||
+        (length == 1 && (c < 0x20 || c == 0x7F)))
+      return false;
+    for (int k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) >> 6) != 0x2) return false;
+    }
+    i += static_cast<std::size_t>(length);
+  }
+  return true;
+}
+
 class Reader {
  public:
+  // The element's `name` attribute: present, not empty, printable UTF-8.
+  Result<std::string> name_of(const XMLElement& element) const {
+    const char* name = element.Attribute("name");
+    const std::string tag = std::string("<") + element.Name() + ">";
+    if (name == nullptr || *name == '\0') return refuse(element, tag + " has no name");
+    if (!printable_utf8(name)) return refuse(element, tag + " name is not printable UTF-8");
+    return std::string(name);
+  }
+
   Reader(const std::filesystem::path& file, const scenes::ResourceRoots& roots)
       : file_(file), roots_(roots) {}
 
@@ -40,8 +66,8 @@ class Reader {
     return core::bad_input(file_.string(), element.GetLineNum(), reason);
   }
 
-  // `count` finite numbers, whitespace-separated, in attribute `name`; absent
-  // gives `fallback` when there is one.
+  // `count` finite numbers, whitespace-separated, in attribute `name`; an
+  // absent attribute is an error when `required`, otherwise no numbers.
   Result<std::vector<double>> numbers(const XMLElement& element, const char* name, std::size_t count,
                                       bool required) const {
     const char* value = element.Attribute(name);
@@ -55,7 +81,9 @@ class Reader {
     std::string word;
     while (words >> word) {
       double number = 0.0;
-      const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), number);
+      // from_chars takes no '+', which XML numbers (and urdfdom) allow.
+      const char* first = word.data() + (word.size() > 1 && word[0] == '+' ? 1 : 0);
+      const auto [end, ec] = std::from_chars(first, word.data() + word.size(), number);
       if (ec != std::errc{} || end != word.data() + word.size() || !std::isfinite(number))
         return refuse(element, where + ": '" + word + "' is not a finite number");
       parsed.push_back(number);
@@ -118,9 +146,9 @@ class Reader {
 
   Result<LinkElement> link(const XMLElement& element) const {
     LinkElement read{"", element.GetLineNum(), {}, {}};
-    const char* name = element.Attribute("name");
-    if (name == nullptr || *name == '\0') return refuse(element, "<link> has no name");
-    read.name = name;
+    auto name = name_of(element);
+    if (!name) return std::unexpected(name.error());
+    read.name = *name;
     if (const XMLElement* inertial = element.FirstChildElement("inertial")) {
       if (auto ok = origin(*inertial); !ok) return std::unexpected(ok.error());
       const XMLElement* mass = inertial->FirstChildElement("mass");
@@ -128,10 +156,11 @@ class Reader {
       auto value = numbers(*mass, "value", 1, true);
       if (!value) return std::unexpected(value.error());
       if ((*value)[0] < 0.0) return refuse(*mass, "link '" + read.name + "': negative mass");
-      if (const XMLElement* inertia = inertial->FirstChildElement("inertia")) {
-        for (const char* moment : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
-          if (auto m = numbers(*inertia, moment, 1, true); !m) return std::unexpected(m.error());
-        }
+      const XMLElement* inertia = inertial->FirstChildElement("inertia");
+      if (inertia == nullptr)
+        return refuse(*inertial, "link '" + read.name + "': <inertial> has no <inertia>");
+      for (const char* moment : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
+        if (auto m = numbers(*inertia, moment, 1, true); !m) return std::unexpected(m.error());
       }
     }
     for (const char* kind : {"visual", "collision"}) {
@@ -158,9 +187,9 @@ class Reader {
   Result<JointElement> joint(const XMLElement& element) const {
     JointElement read;
     read.line = element.GetLineNum();
-    const char* name = element.Attribute("name");
-    if (name == nullptr || *name == '\0') return refuse(element, "<joint> has no name");
-    read.name = name;
+    auto name = name_of(element);
+    if (!name) return std::unexpected(name.error());
+    read.name = *name;
     const char* type = element.Attribute("type");
     if (type == nullptr) return refuse(element, "joint '" + read.name + "' has no type");
     read.type = type;
@@ -192,8 +221,9 @@ class Reader {
       return refuse(element, read.type + " joint '" + read.name + "' has no <limit>");
     if (limit != nullptr) {
       std::map<std::string, double> value;
-      for (const char* key : {"lower", "upper", "velocity", "effort"}) {
-        auto number = numbers(*limit, key, 1, false);
+      for (const std::string key : {"lower", "upper", "velocity", "effort"}) {
+        // urdfdom requires effort and velocity; lower and upper default to 0.
+        auto number = numbers(*limit, key.c_str(), 1, key == "velocity" || key == "effort");
         if (!number) return std::unexpected(number.error());
         value[key] = number->empty() ? 0.0 : (*number)[0];
       }
@@ -207,6 +237,7 @@ class Reader {
       const char* leader = mimic->Attribute("joint");
       if (leader == nullptr || *leader == '\0')
         return refuse(*mimic, "joint '" + read.name + "': <mimic> names no joint");
+      if (read.type == "fixed") return refuse(*mimic, "fixed joint '" + read.name + "' cannot mimic a joint");
       read.mimic = leader;
       for (const char* key : {"multiplier", "offset"}) {
         if (auto number = numbers(*mimic, key, 1, false); !number) return std::unexpected(number.error());
@@ -295,9 +326,7 @@ Result<Document> read(const std::string& text, const std::filesystem::path& file
                            "the root element is not <robot>");
   Document document;
   document.robot_line = robot->GetLineNum();
-  const char* name = robot->Attribute("name");
-  if (name == nullptr || *name == '\0') return reader.refuse(*robot, "<robot> has no name");
-  document.robot_name = name;
+  if (auto name = reader.name_of(*robot); !name) return std::unexpected(name.error());
   std::set<std::string> link_names, joint_names;
   for (const XMLElement* element = robot->FirstChildElement(); element != nullptr;
        element = element->NextSiblingElement()) {

@@ -34,7 +34,6 @@ struct JointElement {
 };
 
 struct Document {
-  std::string robot_name;
   int robot_line = 0;
   std::vector<LinkElement> links;    // file order
   std::vector<JointElement> joints;  // file order

@@ -169,7 +169,9 @@ Result<RobotModel> load_urdf(const fs::path& file, const UrdfLoadOptions& option
 }
 
 Result<RobotModel> parse_urdf(const std::string& text, const fs::path& file, const UrdfLoadOptions& options) {
-  scenes::ResourceRoots roots{file.parent_path(), "URDF file", options.search_path, true};
+  // A bare file name lies in the working folder.
+  scenes::ResourceRoots roots{file.has_parent_path() ? file.parent_path() : fs::path("."), "URDF file",
+                              options.search_path, true};
   auto document = urdf_document::read(text, file, roots, {});
   if (!document) return std::unexpected(document.error());
   std::string urdfdom_error;
@@ -213,14 +215,22 @@ Result<RobotModel> parse_urdf(const std::string& text, const fs::path& file, con
     const auto& children = below[element.child];
     for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
   }
-  for (Joint& joint : model.joints) {
+  // The leader by the name the element checks read (and found to exist).
+  std::map<std::string, const urdf_document::JointElement*> element_of;
+  for (const urdf_document::JointElement& element : document->joints) element_of[element.name] = &element;
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    Joint& joint = model.joints[j];
     const urdf::JointConstSharedPtr source_joint = source->getJoint(joint.name);
-    if (source_joint->mimic) {
-      joint.mimic = Mimic{model.joint_index(source_joint->mimic->joint_name), source_joint->mimic->multiplier,
-                          source_joint->mimic->offset};
+    const urdf_document::JointElement& element = *element_of.at(joint.name);
+    if (!element.mimic.empty()) {
+      const int leader = model.joint_index(element.mimic);
+      if (leader < 0 || !source_joint->mimic)
+        return core::bad_input(file.string(), element.line,
+                               "urdfdom did not read the mimic of joint '" + joint.name + "'");
+      joint.mimic = Mimic{leader, source_joint->mimic->multiplier, source_joint->mimic->offset};
     } else if (joint.type != JointType::kFixed) {
       joint.dof = model.dof_count();
-      model.dof_joints.push_back(model.joint_index(joint.name));
+      model.dof_joints.push_back(static_cast<int>(j));
     }
   }
   return model;

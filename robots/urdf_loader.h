@@ -14,8 +14,9 @@ namespace eugene::robots {
 
 struct UrdfLoadOptions {
   // Folders the robot's meshes may come from, besides the URDF's own folder:
-  // package://NAME/REST is DIR/NAME/REST, or, where no folder holds NAME,
-  // REST under the nearest ancestor of the URDF's folder inside DIR.
+  // package://NAME/REST is DIR/NAME/REST, or, where no search-path folder
+  // has that file, REST under the nearest ancestor of the URDF's folder
+  // inside DIR.
   std::vector<std::filesystem::path> search_path;
   std::size_t max_file_bytes = std::size_t{64} << 20;
 };

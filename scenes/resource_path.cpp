@@ -58,7 +58,7 @@ std::expected<fs::path, std::string> resolve_package(const std::string& uri, con
     const std::size_t slash = rest.find('/');
     const std::string inside = slash == std::string::npos ? std::string{} : rest.substr(slash + 1);
     for (const fs::path& dir : ancestors_in_search_path(roots)) {
-      if (inside.empty()) break;
+      if (inside.empty() || !reference_inside(inside)) break;
       auto found = candidate_in(dir / inside, dir);
       if (!found || !found->empty()) return found;
     }

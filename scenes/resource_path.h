@@ -14,8 +14,8 @@ struct ResourceRoots {
   std::filesystem::path base_dir;                  // the referring file's folder
   std::string owner = "scene";                     // what refers, for the reasons: "the scene's folder"
   std::vector<std::filesystem::path> search_path;  // folders given by the user or the scene
-  // URDF habit: package://NAME/REST where no search-path folder holds NAME
-  // resolves as A/REST for the nearest ancestor A of base_dir that lies in a
+  // URDF habit: package://NAME/REST where no search-path folder has
+  // NAME/REST resolves as A/REST for the nearest ancestor A of base_dir that lies in a
   // search-path folder (a robot description copied without its package name,
   // e.g. example-robot-data's).
   bool package_from_ancestors = false;

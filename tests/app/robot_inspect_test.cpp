@@ -53,6 +53,14 @@ TEST(RobotInspect, EveryBadUrdfIsOneLineWithItsLineNumberAndNoOutput) {
   EXPECT_GE(files, 15);
 }
 
+// A URDF named without a folder finds its relative meshes beside it.
+TEST(RobotInspect, ABareFileNameFindsItsMeshes) {
+  const Outcome run = eugene("robot inspect two_link_arm.urdf", "robot_bare",
+                             "cd " + quoted(testing::test_data("urdf")) + " && ");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("1 meshes"), std::string::npos) << run.out;
+}
+
 TEST(RobotInspect, AbsentFileIs66) {
   const Outcome run =
       eugene("robot inspect " + quoted(testing::test_data("urdf/absent.urdf")), "robot_absent");

@@ -4,6 +4,8 @@
 
 #include "jobs/robot_preview.h"
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -134,6 +136,24 @@ TEST(RobotPreview, TheTrajectoryFileOfAPr2SweepKeepsEveryVelocityWithinItsLimit)
   EXPECT_EQ(trajectory["joints"].size(), 20u);
   EXPECT_GT(trajectory["largest_velocity_ratio"]["ratio"].get<double>(), 0.9);
   EXPECT_LE(trajectory["largest_velocity_ratio"]["ratio"].get<double>(), 1.0);
+}
+
+// A link named like another link's visual node: the URDF's names cannot be
+// exported, which is the file's fault (65), and nothing is written.
+TEST(RobotPreview, NamesTheExportCannotTakeAreTheFilesFault) {
+  const fs::path dir = testing::temp_dir("robot_preview_names");
+  std::ofstream(dir / "r.urdf")
+      << "<robot name=\"r\"><link name=\"a\"><visual><geometry><sphere radius=\"0.1\"/>"
+         "</geometry></visual></link><link name=\"a:visual0\"/><joint name=\"j\" type=\"fixed\">"
+         "<parent link=\"a\"/><child link=\"a:visual0\"/></joint></robot>\n";
+  const auto refused =
+      testing::eugene("robot export " + testing::quoted(dir / "r.urdf") + " -o " +
+                          testing::quoted(dir / "r.glb") + " --trajectory " + testing::quoted(dir / "r.json"),
+                      "robot_export_names");
+  EXPECT_EQ(refused.status, 65) << refused.err;
+  EXPECT_NE(refused.err.find("the name 'r:a:visual0' twice"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "r.glb"));
+  EXPECT_FALSE(fs::exists(dir / "r.json"));
 }
 
 TEST(RobotPreview, ABadUrdfIsRefusedAndWritesNothing) {

@@ -138,6 +138,23 @@ TEST(SevenRIk, FollowingAPathKeepsTheRollAndTheBranch) {
   EXPECT_LT(largest_step, 0.011);  // the path's own largest joint step is 0.01 rad
 }
 
+// A previous configuration far outside the limits (or not finite) is no
+// reason to fail: the roll starts from its nearest limit.
+TEST(SevenRIk, APreviousConfigurationFarOutsideTheLimitsStillSolves) {
+  const Arm arm = test_arm();
+  const SevenJoints q{-0.8, 0.3, -1.2, -1.1, 0.4, -0.9, 0.2};
+  const core::Transform target = arm.ik.forward(q);
+  SevenJoints far = q;
+  far[2] = 40.0;
+  far[0] = -30.0;
+  const auto solved = arm.ik.solve_nearest(target, far);
+  ASSERT_TRUE(solved);
+  EXPECT_LE((arm.ik.forward(*solved).translation() - target.translation()).norm(), 1e-9);
+  core::Transform bad = target;
+  bad.translation().z() = std::nan("");
+  EXPECT_FALSE(arm.ik.solve_nearest(bad, q));
+}
+
 TEST(SevenRIk, AnArmOfAnotherFamilyIsRefusedWithTheReason) {
   kinematics::SevenRArm bent = test_arm().ik.arm();
   bent.axis[3] = Eigen::AngleAxisd(0.2, core::Vec3::UnitX()) * bent.axis[3];

@@ -139,6 +139,13 @@ TEST(SixRIk, APoseOutOfReachHasNoSolution) {
   EXPECT_FALSE(arm.ik.solve_nearest(far, {}));
 }
 
+TEST(SixRIk, ANonFiniteTargetHasNoSolution) {
+  const Arm arm = test_arm();
+  core::Transform bad = arm.ik.forward({0.4, -1.1, 1.3, -0.7, 1.2, 0.5});
+  bad.translation().x() = std::nan("");
+  EXPECT_TRUE(arm.ik.solve_all(bad).empty());
+}
+
 TEST(SixRIk, FollowingAPathKeepsTheBranch) {
   const Arm arm = test_arm();
   SixJoints previous{0.4, -1.1, 1.3, -0.7, 1.2, 0.5};

@@ -87,6 +87,17 @@ TEST(UrdfLoader, JointsComeParentFirst) {
   }
 }
 
+// What urdfdom accepts Eugene accepts too: "+0.1" is a number.
+TEST(UrdfLoader, NumbersMayCarryAPlusSign) {
+  auto model = parse_urdf(R"(<robot name="r"><link name="a"/><link name="b"/>
+    <joint name="j" type="prismatic"><parent link="a"/><child link="b"/><origin xyz="+0.1 0 0"/>
+    <limit lower="0" upper="+0.5" velocity="1" effort="1"/></joint></robot>)",
+                          testing::temp_dir("urdf_plus") / "r.urdf");
+  ASSERT_TRUE(model) << model.error().what();
+  EXPECT_DOUBLE_EQ(model->joints[0].origin.translation().x(), 0.1);
+  EXPECT_DOUBLE_EQ(model->joints[0].limits.upper, 0.5);
+}
+
 TEST(UrdfLoader, AbsentFileIsMissingInput) {
   auto model = load_urdf(test_data("urdf/no_such_robot.urdf"));
   ASSERT_FALSE(model);
@@ -141,7 +152,11 @@ INSTANTIATE_TEST_SUITE_P(
                               "link 'c' is the child of both joint 'ac' and joint 'bc'"},
                       BadUrdf{"two_roots.urdf", 6, "links 'a' and 'c' both have no parent joint"},
                       BadUrdf{"unknown_joint_type.urdf", 6, "unknown joint type 'hinge'"},
-                      BadUrdf{"zero_axis.urdf", 9, "axis has zero length"}),
+                      BadUrdf{"zero_axis.urdf", 9, "axis has zero length"},
+                      BadUrdf{"name_with_control_character.urdf", 4, "<link> name is not printable UTF-8"},
+                      BadUrdf{"limit_without_velocity.urdf", 9, "<limit> attribute 'velocity' is missing"},
+                      BadUrdf{"inertial_without_inertia.urdf", 5, "<inertial> has no <inertia>"},
+                      BadUrdf{"fixed_joint_mimic.urdf", 14, "fixed joint 'k' cannot mimic a joint"}),
     [](const auto& test) {
       std::string name = test.param.file;
       name = name.substr(0, name.find('.'));

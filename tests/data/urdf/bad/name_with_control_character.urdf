@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<!-- Eugene test corpus: a URDF that must be refused; the defect is on the line the test names. -->
+<robot name="bad">
+  <link name="a&#9;b"/>
+</robot>
