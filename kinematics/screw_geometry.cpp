@@ -24,6 +24,14 @@ core::Transform rotation_about(const core::Vec3& point, const core::Vec3& axis, 
   return g;
 }
 
+core::Transform joints_motion(std::span<const core::Vec3> points, std::span<const core::Vec3> axes,
+                              std::span<const double> angles) {
+  core::Transform motion = core::Transform::Identity();
+  for (std::size_t i = 0; i < angles.size(); ++i)
+    motion = motion * rotation_about(points[i], axes[i], angles[i]);
+  return motion;
+}
+
 std::optional<double> turn_about(const core::Vec3& u, const core::Vec3& x, const core::Vec3& y) {
   const core::Vec3 xp = x - u * u.dot(x), yp = y - u * u.dot(y);
   if (xp.norm() < 1e-9 || yp.norm() < 1e-9) return std::nullopt;

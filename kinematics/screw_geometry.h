@@ -26,6 +26,12 @@ std::string joints_problem(std::span<const core::Vec3> axes, std::span<const dou
 // unit `axis` [m, base frame].
 core::Transform rotation_about(const core::Vec3& point, const core::Vec3& axis, double angle);
 
+// The product of exponentials of the first angles.size() joints, base
+// first: where they move a point or frame placed at the zero configuration
+// [m, base frame].
+core::Transform joints_motion(std::span<const core::Vec3> points, std::span<const core::Vec3> axes,
+                              std::span<const double> angles);
+
 // Subproblem 1: the angle that turns x onto y about unit axis u, both taken
 // in the plane normal to u; nullopt when x or y lies along u (any angle does).
 std::optional<double> turn_about(const core::Vec3& u, const core::Vec3& x, const core::Vec3& y);

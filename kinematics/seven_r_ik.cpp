@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -19,7 +20,6 @@ using core::Vec3;
 using screw::kAxisTolerance;
 using screw::kEdge;
 using screw::kMeetTolerance;
-using screw::rotation_about;
 using screw::turn_about;
 using screw::within;
 
@@ -103,9 +103,7 @@ core::Result<SevenRIk> SevenRIk::make(const SevenRArm& arm) {
 }
 
 Transform SevenRIk::forward(const SevenJoints& q) const {
-  Transform pose = Transform::Identity();
-  for (int i = 0; i < 7; ++i) pose = pose * rotation_about(arm_.point[i], arm_.axis[i], q[i]);
-  return pose * arm_.tool_at_zero;
+  return screw::joints_motion(arm_.point, arm_.axis, q) * arm_.tool_at_zero;
 }
 
 std::vector<SevenJoints> SevenRIk::solve_at_roll(const Transform& target, double roll,
@@ -169,11 +167,9 @@ std::vector<SevenJoints> SevenRIk::solve_at_roll(const Transform& target, double
         for (int i = 0; i < 4; ++i)
           upper_rotation = upper_rotation * Eigen::AngleAxisd(arm_joints[i], arm_.axis[i]).toRotationMatrix();
         // The position must hold (a stray root of the squared equations does not).
-        const Vec3 wrist_reached = rotation_about(arm_.point[0], arm_.axis[0], arm_joints[0]) *
-                                   rotation_about(arm_.point[1], arm_.axis[1], arm_joints[1]) *
-                                   rotation_about(arm_.point[2], arm_.axis[2], arm_joints[2]) *
-                                   rotation_about(arm_.point[3], arm_.axis[3], arm_joints[3]) *
-                                   (arm_.tool_at_zero * wrist_tool_);
+        const Vec3 wrist_reached =
+            screw::joints_motion(arm_.point, arm_.axis, std::span(arm_joints).first(4)) *
+            (arm_.tool_at_zero * wrist_tool_);
         if ((wrist_reached - (target * wrist_tool_)).norm() > 1e-7) continue;
         const Mat3 wrist_rotation = upper_rotation.transpose() * tool_rotation;
         for (const auto& [q5, q6] : two_rotations(arm_.axis[4], arm_.axis[5], arm_.axis[6],

@@ -15,7 +15,6 @@ using core::Transform;
 using core::Vec3;
 using screw::kAxisTolerance;
 using screw::kMeetTolerance;
-using screw::rotation_about;
 using screw::safe_acos;
 using screw::turn_about;
 using screw::within;
@@ -83,9 +82,7 @@ core::Result<SixRIk> SixRIk::make(const SixRArm& arm) {
 }
 
 Transform SixRIk::forward(const SixJoints& q) const {
-  Transform pose = Transform::Identity();
-  for (int i = 0; i < 6; ++i) pose = pose * rotation_about(arm_.point[i], arm_.axis[i], q[i]);
-  return pose * arm_.tool_at_zero;
+  return screw::joints_motion(arm_.point, arm_.axis, q) * arm_.tool_at_zero;
 }
 
 std::vector<SixJoints> SixRIk::solve_all(const Transform& target, const SixJoints& reference) const {
