@@ -203,11 +203,16 @@ struct FootPlanner {
       const core::Vec3 foot_vector = foot(f);
       // What the contact asks of the pelvis's height before any peel: the
       // heel on its pin on heel frames, the toe on its pin with the captured
-      // foot rotation otherwise.
-      const core::Vec3 wanted_ankle =
+      // foot rotation otherwise, but the ankle never lower than the blend
+      // has it before lowering. A heel strike's ankle is above the flat-foot
+      // height (toe up), a heel about to peel has begun to rise; bringing
+      // the pelvis down to pull them onto the flat pin bent every stance
+      // knee (12.9° at its straightest against the sources' 2.3°).
+      core::Vec3 wanted_ankle =
           heel[f] ? pins.heel
                   : core::Vec3(pins.toe -
                                flat_turn.value_or(yaw_toward(foot_vector, pins.direction)) * foot_vector);
+      wanted_ankle.z() = std::max(wanted_ankle.z(), ankle(f).z() + lowered[f]);
       lowering[f] = std::max(lowering[f], lowering_to_reach(hip, wanted_ankle, soft - kLoweringMargin));
       bool h = heel[f] && !peeled;
       bool t = has_toe() && !lifted && (toe[f] || peeled);

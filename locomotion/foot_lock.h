@@ -32,12 +32,12 @@
 // blend stays slow; higher up it catches up with the captured roll within a
 // few frames. Where legs fall short of their pins, the pelvis comes down a
 // little (pelvis_lowering, at most 4 cm, smooth in time) and the plan is
-// made again. Between contacts the ankle's correction (place, height) and
-// the foot's turn go smoothly from the value at the end of one contact to
-// the value at the start of the next.
-// The IK pole is half a metre ahead of the unlocked knee along the pelvis's
-// forward direction: the knee keeps its side, and a straight leg still has a
-// bend plane. Bones are not stretched.
+// made again; it does not come down to pull an ankle lower than the blend
+// has it (a heel striking toe-up, a heel starting to peel): the leg stays
+// as straight as captured and the heel rolls as captured. Between contacts the ankle's correction (place,
+// height) and the foot's turn go smoothly from the value at the end of one contact to the value at the start
+// of the next. The IK pole is half a metre ahead of the unlocked knee along the pelvis's forward direction:
+// the knee keeps its side, and a straight leg still has a bend plane. Bones are not stretched.
 
 #include <array>
 #include <vector>

@@ -190,11 +190,12 @@ enum class Library { kBandai, kOwn };
 
 // [deg] how much more the output's stance knee may stay bent than the
 // source cycles' at the same speed, and [m] how far the pelvis may ride from
-// theirs. Issue 13 asks for 5° and 1.5 cm; today's worst are 21° (Bandai
+// theirs. Issue 13 asks for 5° and 1.5 cm; today's worst are 18.9° (Bandai
 // Namco at 0.8 m/s, whose blend alone is already 16° short with locking off)
-// and 2.5 cm (the project's library at 1.5 m/s).
-constexpr double kStanceKneeMarginDeg = 22.0;
-constexpr double kPelvisMarginM = 0.026;
+// and 2.0 cm (the project's library at 1.5 m/s). Before the pelvis stopped
+// coming down to pull heels onto their flat pins they were 21.1° and 2.5 cm.
+constexpr double kStanceKneeMarginDeg = 19.0;
+constexpr double kPelvisMarginM = 0.021;
 
 class Figures : public ::testing::TestWithParam<std::tuple<Library, Scenario>> {};
 
