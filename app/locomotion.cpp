@@ -111,7 +111,7 @@ core::Result<int> run_locomotion(const Argv& argv) {
       {"uncovered_hull_frames", report.uncovered_frames},
       {"walking", jobs::gait_json(gait, source_gait)},
       {"floor_slide", jobs::floor_slide_json(slide, result->clip.skeleton)},
-      {"rest_poses", jobs::rest_json(rest)},
+      {"rest_poses", jobs::rest_json(rest, result->settling_steps)},
       {"self_penetration", jobs::self_penetration_json(self)},
       {"warnings", warning.empty() ? nlohmann::json::array() : nlohmann::json::array({warning})},
       {"play_rate", {{"min", report.min_play_rate}, {"max", report.max_play_rate}}},

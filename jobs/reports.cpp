@@ -1,5 +1,7 @@
 #include "jobs/reports.h"
 
+#include <cmath>
+
 #include "pipeline/object_hold.h"
 
 namespace eugene::jobs {
@@ -33,11 +35,20 @@ nlohmann::ordered_json floor_slide_json(const locomotion::FloorSlide& slide,
           {"worst_frames", {slide.worst_first, slide.worst_last}}};
 }
 
-nlohmann::ordered_json rest_json(const locomotion::RestPoses& rest) {
+nlohmann::ordered_json rest_json(const locomotion::RestPoses& rest,
+                                 const std::vector<locomotion::SettlingStep>& steps) {
+  nlohmann::ordered_json settling = nlohmann::json::array();
+  for (const locomotion::SettlingStep& step : steps) {
+    settling.push_back(
+        {{"foot", step.foot == 0 ? "left" : "right"},
+         {"frames", {step.first, step.last}},
+         {"distance_m", std::isfinite(step.distance) ? nlohmann::json(step.distance) : nullptr}});
+  }
   return {{"frames", rest.frames},
           {"frames_not_flat", rest.frames_not_flat},
           {"worst_lift_m", rest.worst_lift_m},
-          {"feet_apart_m", {{"min", rest.min_feet_apart_m}, {"max", rest.max_feet_apart_m}}}};
+          {"feet_apart_m", {{"min", rest.min_feet_apart_m}, {"max", rest.max_feet_apart_m}}},
+          {"settling_steps", settling}};
 }
 
 nlohmann::ordered_json self_penetration_json(const pipeline::SelfContact& self) {
@@ -77,7 +88,8 @@ nlohmann::ordered_json quality_json(const pipeline::ActorAnimation& actor,
     const pipeline::ActorFigures::Feet& feet = *figures.feet;
     json["walking"] = gait_json(feet.gait, feet.source_gait);
     json["floor_slide"] = floor_slide_json(feet.floor_slide, actor.clip.skeleton);
-    json["rest_poses"] = rest_json(feet.rest);
+    json["rest_poses"] = rest_json(feet.rest, actor.locomotion ? actor.locomotion->settling_steps
+                                                               : std::vector<locomotion::SettlingStep>{});
   }
   return json;
 }

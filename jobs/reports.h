@@ -10,6 +10,7 @@
 #include "core/stage.h"
 #include "jobs/scene_job.h"
 #include "locomotion/naturalness.h"
+#include "locomotion/settling_step.h"
 #include "pipeline/run.h"
 
 namespace eugene::jobs {
@@ -19,8 +20,10 @@ namespace eugene::jobs {
 nlohmann::ordered_json gait_json(const locomotion::GaitShape& output, const locomotion::GaitShape& source);
 // Feet sliding at floor height, the worst run named by joint and frames.
 nlohmann::ordered_json floor_slide_json(const locomotion::FloorSlide& slide, const mocap::Skeleton& skeleton);
-// The standing frames' figures (feet flat, feet apart).
-nlohmann::ordered_json rest_json(const locomotion::RestPoses& rest);
+// The standing frames' figures (feet flat, feet apart) and the steps that
+// brought the feet together (distance null: a foot off the floor at rest).
+nlohmann::ordered_json rest_json(const locomotion::RestPoses& rest,
+                                 const std::vector<locomotion::SettlingStep>& steps);
 // The arms against the rest of the body (pipeline/body_model.h).
 nlohmann::ordered_json self_penetration_json(const pipeline::SelfContact& self);
 

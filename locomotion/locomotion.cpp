@@ -182,7 +182,8 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
   // Planted joints by the blended cycles' contact vote, or standing still
   // by the standing pose's contacts.
   std::vector<FootPlant> plants(static_cast<std::size_t>(frames));
-  std::vector<double> walking(static_cast<std::size_t>(frames));  // 1 - the standing blend's share
+  std::vector<double> walking(static_cast<std::size_t>(frames));          // 1 - the standing blend's share
+  std::vector<unsigned char> still(static_cast<std::size_t>(frames), 0);  // standing still
 
   for (int f = 0; f < frames; ++f) {
     const TrajectorySample& s = trajectory.samples[f];
@@ -231,6 +232,7 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
       if (standing_still && !plant.heel[foot] && !plant.toe[foot]) plant.toe[foot] = true;
     }
     report.rest_frames += standing_still ? 1 : 0;
+    still[f] = standing_still;
 
     // Distance matching: the planted foot moves back one (shortened) stride
     // per cycle.
@@ -265,6 +267,9 @@ core::Result<LocomotionResult> animate_locomotion(const Trajectory& trajectory, 
     for (int f = 0; f < frames; ++f) world_pose(skeleton, result.clip.frames[f], blended[f]);
     FootLocker locker(library, trajectory.fps);
     std::vector<double> lowered(static_cast<std::size_t>(frames), 0.0);  // [m] pelvis
+    locker.plan(blended, plants, lowered);
+    result.settling_steps = settling_steps(still, blended, locker, roles, trajectory);
+    lift_for_steps(result.settling_steps, plants, result.design_contacts);
     for (int pass = 0; pass < kLoweringPasses; ++pass) {
       locker.plan(blended, plants, lowered);
       const std::vector<double> lowering = locker.pelvis_lowering();

@@ -29,7 +29,9 @@
 // Feet. Once the whole blended motion is made, foot locking (foot_lock.h)
 // plans every contact at once: the joints the contact vote plants, and those
 // the blend has low and slow by DESIGN §5 (both frames of each such pair),
-// so the skate figure measures joints that locking holds.
+// so the skate figure measures joints that locking holds. A stop's frozen
+// step is closed by settling steps (settling_step.h) before the feet are
+// locked.
 
 #include <string>
 #include <vector>
@@ -38,6 +40,7 @@
 #include "locomotion/foot_lock.h"
 #include "locomotion/motion_library.h"
 #include "locomotion/quality.h"
+#include "locomotion/settling_step.h"
 #include "locomotion/trajectory.h"
 #include "locomotion/velocity_hull.h"
 #include "mocap/skeleton.h"
@@ -109,6 +112,9 @@ struct LocomotionResult {
   // design_contacts).
   JointContacts design_contacts;
   std::vector<double> phase;  // [0, 1) per frame
+  // The steps that brought the feet together at each stop (settling_step.h);
+  // their frames are not in design_contacts for the stepping foot.
+  std::vector<SettlingStep> settling_steps;
   LocomotionReport report;
 };
 

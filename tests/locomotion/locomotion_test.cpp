@@ -219,8 +219,12 @@ TEST_P(Figures, MeetTheDesignQualityFigures) {
   unlocked_settings.foot_locking = false;
   auto unlocked = animate_locomotion(trajectory, library, unlocked_settings);
   ASSERT_TRUE(unlocked) << unlocked.error().what();
-  EXPECT_EQ(detect_contacts(unlocked->clip, library.roles()).left_toe, result->design_contacts.left_toe);
-  EXPECT_EQ(detect_contacts(unlocked->clip, library.roles()).right_heel, result->design_contacts.right_heel);
+  // Those contacts less the frames a stop's settling step lifts the foot on.
+  JointContacts unlocked_contacts = detect_contacts(unlocked->clip, library.roles());
+  std::vector<FootPlant> unused(trajectory.samples.size());
+  lift_for_steps(result->settling_steps, unused, unlocked_contacts);
+  EXPECT_EQ(unlocked_contacts.left_toe, result->design_contacts.left_toe);
+  EXPECT_EQ(unlocked_contacts.right_heel, result->design_contacts.right_heel);
   const double lock_jump = largest_foot_step_added(*unlocked, *result, library.roles());
   const PathError path_err = path_error(clip, library.roles(), trajectory);
   const Continuity cont = continuity(clip);
