@@ -45,6 +45,7 @@ planning::PlannerSettings planner_settings(const scenes::Scene& scene, const Cas
 planning::TimingSettings timing_settings(const scenes::Scene& scene, const Cast& cast) {
   planning::TimingSettings settings;
   settings.fps = scene.fps;
+  settings.end_hold = kEndHold;
   for (const auto& actor : cast.actors) settings.hulls.push_back(actor->planning().hull);
   return settings;
 }

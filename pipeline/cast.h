@@ -34,7 +34,12 @@ core::Result<std::shared_ptr<const planning::ReducedModel>> reduced_model(const 
 // Planner settings for the cast: the smallest curvature bound over the
 // actors, each actor's steering, the scene's resolution.
 planning::PlannerSettings planner_settings(const scenes::Scene& scene, const Cast& cast);
-// Timing settings at the scene's frame rate within every actor's hull.
+// [s] every shot ends with the cast standing this long at the goal: walkers
+// come to rest on both feet (a stop's settling steps) before the last frame.
+inline constexpr double kEndHold = 1.0;
+
+// Timing settings at the scene's frame rate within every actor's hull, the
+// goal held kEndHold.
 planning::TimingSettings timing_settings(const scenes::Scene& scene, const Cast& cast);
 std::vector<planning::ReachModel> reach_models(const Cast& cast);
 

@@ -178,6 +178,8 @@ std::string TimingSettings::validate() const {
   if (!(fps > 0.0) || !std::isfinite(fps)) return "fps must be positive";
   if (!(step > 0.0) || !std::isfinite(step)) return "step must be positive";
   if (!(junction_blend > 0.0) || !std::isfinite(junction_blend)) return "junction_blend must be positive";
+  if (!(end_hold >= 0.0) || !(end_hold * fps <= kMaxTrajectoryFrames))
+    return "end_hold must be >= 0 and finite";
   return {};
 }
 
@@ -241,15 +243,16 @@ core::Result<TimedPath> time_path(const PlannedPath& path, const scenes::Scene& 
       time[k] = time[k - 1] + 2 * (knots[k].sigma - knots[k - 1].sigma) / (speed[k - 1] + speed[k]);
     }
     const double total = time.back();
+    const int held = static_cast<int>(std::lround(settings.end_hold * settings.fps));
     const double frame_count = std::ceil(total * settings.fps - 1e-9) + 1;
-    if (!(frame_count <= kMaxTrajectoryFrames)) {
+    if (!(frame_count + held <= kMaxTrajectoryFrames)) {
       const auto slowest = std::min_element(
           scene.actors.begin(), scene.actors.end(),
           [](const auto& a, const auto& b) { return a.limits.max_speed < b.limits.max_speed; });
       char detail[160];
       std::snprintf(detail, sizeof detail,
                     "the motion would take %.0f s, %.0f frames at %g fps, over the cap of %d", total,
-                    frame_count, settings.fps, kMaxTrajectoryFrames);
+                    frame_count + held, settings.fps, kMaxTrajectoryFrames);
       return core::bad_input(
           scene.file.string(), slowest->line,
           std::string(detail) + ": raise '" + slowest->name + "' limits or shorten the task");
@@ -271,6 +274,8 @@ core::Result<TimedPath> time_path(const PlannedPath& path, const scenes::Scene& 
       const double s = f == frames - 1 ? 1.0 : std::clamp((at - piece.sigma0) / piece.extent, 0.0, 1.0);
       push_frame(piece.path->at(s), &piece, s, f == frames - 1 ? 0.0 : rate);
     }
+    const Piece& last = pieces.back();
+    for (int f = 0; f < held; ++f) push_frame(last.path->at(1.0), &last, 1.0, 0.0);
   }
   for (int a = 0; a < actors; ++a) {
     const auto& hull = a < static_cast<int>(settings.hulls.size()) ? settings.hulls[a] : std::nullopt;

@@ -34,6 +34,9 @@ struct TimingSettings {
   // locomotion controller blends its cycles over about as long. Smaller values
   // slow the actors down at every junction.
   double junction_blend = 0.2;
+  // [s] the goal held still after the motion ends: walkers come to rest and
+  // stand (a stop's settling steps need this time), and the shot has a tail.
+  double end_hold = 0.0;
   // Per actor (scene order): the locomotion controller's feasible (v, ω)
   // region; actors without one are held to their ActorLimits only.
   std::vector<std::optional<locomotion::VelocityHull>> hulls;
@@ -58,6 +61,7 @@ struct ActorMotionFigures {
 struct TimedPath {
   double fps = 30.0;
   std::vector<Configuration> frames;           // frame n at time n / fps; first = start, last = goal
+                                               // (the goal from the end of the motion on, when held)
   std::vector<locomotion::Trajectory> actors;  // per actor, the same frames
   std::vector<ActorMotionFigures> figures;     // per actor
   // Per frame, the index into PlannedPath::pieces of the local path it lies

@@ -100,8 +100,8 @@ TEST_P(BuiltinSceneGolden, FramesMatchTheirGoldens) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Thesis, BuiltinSceneGolden,
-                         ::testing::Values(Golden{"mariachi", "0,108,216"}, Golden{"pizza", "0,140,252"},
-                                           Golden{"columns", "0,200,254"}, Golden{"factory", "0,150,293"}),
+                         ::testing::Values(Golden{"mariachi", "0,108,252"}, Golden{"pizza", "0,140,282"},
+                                           Golden{"columns", "0,200,284"}, Golden{"factory", "0,150,323"}),
                          [](const auto& param_info) { return std::string(param_info.param.scene); });
 
 }  // namespace

@@ -69,6 +69,36 @@ TEST(Timing, StraightWalkIsTheTrapezoidOfTheLimits) {
   for (const auto& sample : timed->actors[0].samples) EXPECT_NEAR(sample.omega, 0.0, 1e-9);
 }
 
+TEST(Timing, AnEndHoldAddsStillFramesAtTheGoal) {
+  const auto scene = testing::load_test_scene(testing::narrow_doors_yaml(1), "timing_hold");
+  const PlannedPath path = single_piece(scene, {-5, 0, 0}, {0, 0, 0});
+  auto moving = time_path(path, scene, TimingSettings{});
+  ASSERT_TRUE(moving) << moving.error().what();
+  TimingSettings settings;
+  settings.end_hold = 1.0;
+  auto held = time_path(path, scene, settings);
+  ASSERT_TRUE(held) << held.error().what();
+  expect_within_limits(scene, path, *held);
+  const std::size_t frames = moving->frames.size();
+  ASSERT_EQ(held->frames.size(), frames + 30);
+  // The motion itself is unchanged; after it every frame is the goal, still.
+  for (std::size_t n = 0; n < held->frames.size(); ++n) {
+    const locomotion::TrajectorySample& s = held->actors[0].samples[n];
+    const locomotion::TrajectorySample& reference = moving->actors[0].samples[std::min(n, frames - 1)];
+    EXPECT_EQ(s.position, reference.position) << "frame " << n;
+    EXPECT_EQ(s.heading, reference.heading) << "frame " << n;
+    if (n >= frames - 1) {
+      EXPECT_EQ(s.v, 0.0);
+      EXPECT_EQ(s.omega, 0.0);
+      EXPECT_EQ(held->frames[n].object_position, path.waypoints.back().object_position);
+    }
+  }
+  settings.end_hold = -1.0;
+  EXPECT_FALSE(time_path(path, scene, settings));
+  settings.end_hold = std::nan("");
+  EXPECT_FALSE(time_path(path, scene, settings));
+}
+
 TEST(Timing, ATurnSlowsToTheTurnRateAndTheHullsSpeed) {
   const auto scene = testing::load_test_scene(testing::narrow_doors_yaml(1), "timing_turn");
   const PlannedPath path = single_piece(scene, {0, 0, 0}, {2, 2, core::kPi / 2});

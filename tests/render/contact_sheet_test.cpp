@@ -35,7 +35,7 @@ TEST(ContactSheet, ARowPerFrameAndBothCloseUpsOfEachActorShowIt) {
   ASSERT_EQ(run.status, 0) << run.err;
   const fs::path sheet = dir / "sheet.png";
   const auto made = eugene("render " + quoted(dir / "run") +
-                               " --frames 0,120,254 --size 160x120 --contact-sheet -o " + quoted(sheet),
+                               " --frames 0,120,284 --size 160x120 --contact-sheet -o " + quoted(sheet),
                            "sheet");
   ASSERT_EQ(made.status, 0) << made.err;
   auto image = render::read_png(sheet);
@@ -50,7 +50,7 @@ TEST(ContactSheet, ARowPerFrameAndBothCloseUpsOfEachActorShowIt) {
 
   // The same input gives the same bytes.
   const auto again =
-      eugene("render " + quoted(dir / "run") + " --frames 0,120,254 --size 160x120 --contact-sheet -o " +
+      eugene("render " + quoted(dir / "run") + " --frames 0,120,284 --size 160x120 --contact-sheet -o " +
                  quoted(dir / "again.png"),
              "sheet_again");
   ASSERT_EQ(again.status, 0) << again.err;
@@ -58,7 +58,7 @@ TEST(ContactSheet, ARowPerFrameAndBothCloseUpsOfEachActorShowIt) {
 
   // Refused before any work, nothing written: a frame past the end, a video beside it, a folder as -o.
   const auto late = eugene("render " + quoted(dir / "run") +
-                               " --frames 255 --size 160x120 --contact-sheet -o " + quoted(dir / "late.png"),
+                               " --frames 285 --size 160x120 --contact-sheet -o " + quoted(dir / "late.png"),
                            "sheet_late");
   EXPECT_EQ(late.status, 64) << late.err;
   EXPECT_FALSE(fs::exists(dir / "late.png"));

@@ -61,11 +61,11 @@ TEST_P(ExportedFeet, SolesRestOnTheFloor) {
                 actor.mesh.name.c_str(), sinking, read->frame_count, 1000.0 * kSink, 1000.0 * deepest,
                 deepest_frame);
     // Feet fitted to their joints' planted heights no longer sink 5-12 mm in
-    // every stance frame. What is left is a few frames of the first step and
-    // the last (a toe lower than it is ever planted while the heel rolls),
-    // held here at today's level until starts and stops are real steps.
-    EXPECT_LE(sinking, 5) << actor.mesh.name;
-    EXPECT_LE(deepest, 0.012) << actor.mesh.name << " frame " << deepest_frame;
+    // every stance frame, and since stops end with a settling step and a
+    // standing hold no frame of the last step sinks either (up to 11 mm over
+    // 5 frames before): the DESIGN §5 floor penetration within 2 mm.
+    EXPECT_EQ(sinking, 0) << actor.mesh.name;
+    EXPECT_LE(deepest, kSink) << actor.mesh.name << " frame " << deepest_frame;
   }
 }
 
