@@ -75,8 +75,9 @@ struct FootPlanner {
   };
 
   // Per frame, where the foot goes; raises `lowering` [m] per frame to
-  // what the pins ask of the pelvis.
+  // what the pins ask of the pelvis. `stepping` marks settling-step frames.
   std::vector<FootTarget> plan(const std::vector<unsigned char>& heel, const std::vector<unsigned char>& toe,
+                               const std::vector<unsigned char>& stepping,
                                std::vector<double>& lowering) const {
     const int frames = static_cast<int>(blended.size());
     std::vector<FootTarget> targets(blended.size());
@@ -91,7 +92,7 @@ struct FootPlanner {
       plan_contact(begin, end, heel, toe, pins_of(begin, end, heel, toe), targets, fixed, lowering);
       begin = end;
     }
-    ease_between_pins(fixed, targets);
+    ease_between_pins(fixed, stepping, targets);
     return targets;
   }
 
@@ -297,7 +298,21 @@ struct FootPlanner {
   // Between pinned frames the correction of the ankle and the turn of the
   // foot go smoothly from one pinned frame's to the next's; before the first
   // and after the last they hold.
-  void ease_between_pins(const std::vector<unsigned char>& fixed, std::vector<FootTarget>& targets) const {
+  // The turn that gives the foot of frame f the world rotation a fraction
+  // `u` from its rotation on frame `from` to that on frame `to` (the blended
+  // foot turns between them, so interpolating the turns would not).
+  core::Quat world_turn(int from, int to, double u, int f, const std::vector<FootTarget>& targets) const {
+    const core::Quat a = targets[from].turn * blended[from].rotations[leg.ankle];
+    const core::Quat b = targets[to].turn * blended[to].rotations[leg.ankle];
+    return (a.slerp(u, b) * blended[f].rotations[leg.ankle].inverse()).normalized();
+  }
+
+  // A settling step's swing goes from pin to pin in world space instead:
+  // the blend's foot stands still or walks its own step there, and adding
+  // its motion to the eased correction made the foot jump centimetres on
+  // the swing's first and last frames.
+  void ease_between_pins(const std::vector<unsigned char>& fixed, const std::vector<unsigned char>& stepping,
+                         std::vector<FootTarget>& targets) const {
     const int frames = static_cast<int>(targets.size());
     const auto correction = [&](int f) -> core::Vec3 { return targets[f].ankle - ankle(f); };
     for (int begin = 0; begin < frames;) {
@@ -309,13 +324,18 @@ struct FootPlanner {
       while (end < frames && !fixed[end]) ++end;
       const int before = begin - 1;  // -1: none
       const int after = end < frames ? end : -1;
+      const bool settling = std::any_of(stepping.begin() + begin, stepping.begin() + end,
+                                        [](unsigned char s) { return s != 0; });
       for (int f = begin; f < end; ++f) {
         core::Vec3 shift = core::Vec3::Zero();
         core::Quat turn = core::Quat::Identity();
         if (before >= 0 && after >= 0) {
           const double u = core::smoothstep(static_cast<double>(f - before) / (after - before));
-          shift = (1.0 - u) * correction(before) + u * correction(after);
-          turn = targets[before].turn.slerp(u, targets[after].turn);
+          shift = settling
+                      ? core::Vec3((1.0 - u) * targets[before].ankle + u * targets[after].ankle - ankle(f))
+                      : core::Vec3((1.0 - u) * correction(before) + u * correction(after));
+          turn = settling ? world_turn(before, after, u, f, targets)
+                          : targets[before].turn.slerp(u, targets[after].turn);
         } else if (before >= 0 || after >= 0) {
           const int held = before >= 0 ? before : after;
           shift = correction(held);
@@ -392,10 +412,11 @@ std::vector<FootTarget> FootLocker::plan_foot(const mocap::LegRoles& leg, int fo
                                               const std::vector<double>& lowered,
                                               std::vector<double>& lowering) const {
   const std::size_t frames = blended.size();
-  std::vector<unsigned char> heel(frames), toe(frames);
+  std::vector<unsigned char> heel(frames), toe(frames), stepping(frames);
   for (std::size_t f = 0; f < frames; ++f) {
     heel[f] = plants[f].heel[foot];
     toe[f] = leg.toe >= 0 && plants[f].toe[foot];
+    stepping[f] = plants[f].stepping[foot];
   }
   close_gaps(heel, toe, max_gap_frames_);
   // The blend's ankle heights before lowering, which the DESIGN §5 contacts
@@ -414,7 +435,7 @@ std::vector<FootTarget> FootLocker::plan_foot(const mocap::LegRoles& leg, int fo
       .foot_length = leg.toe >= 0 && frames > 0
                          ? (blended[0].positions[leg.toe] - blended[0].positions[leg.ankle]).norm()
                          : 0.0};
-  return planner.plan(heel, toe, lowering);
+  return planner.plan(heel, toe, stepping, lowering);
 }
 
 void FootLocker::apply(int frame, const WorldPose& world, mocap::Pose& pose, FootLockStats& stats) const {

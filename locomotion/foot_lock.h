@@ -33,11 +33,15 @@
 // few frames. Where legs fall short of their pins, the pelvis comes down a
 // little (pelvis_lowering, at most 4 cm, smooth in time) and the plan is
 // made again; it does not come down to pull an ankle lower than the blend
-// has it (a heel striking toe-up, a heel starting to peel): the leg stays
-// as straight as captured and the heel rolls as captured. Between contacts the ankle's correction (place,
-// height) and the foot's turn go smoothly from the value at the end of one contact to the value at the start
-// of the next. The IK pole is half a metre ahead of the unlocked knee along the pelvis's forward direction:
-// the knee keeps its side, and a straight leg still has a bend plane. Bones are not stretched.
+// has it (a heel striking toe-up, a heel starting to peel): there the IK
+// takes the leg as straight as it goes toward the flat pin, and a heel
+// behind the hip peels off about the toe. Between contacts the ankle's
+// correction (place, height) and the foot's turn go smoothly from the value
+// at the end of one contact to the value at the start of the next (a
+// settling step's swing: the ankle itself, pin to pin).
+// The IK pole is half a metre ahead of the unlocked knee along the pelvis's
+// forward direction: the knee keeps its side, and a straight leg still has a
+// bend plane. Bones are not stretched.
 
 #include <array>
 #include <vector>
@@ -65,6 +69,9 @@ struct FootLockStats {
 struct FootPlant {
   std::array<bool, 2> heel{false, false};
   std::array<bool, 2> toe{false, false};
+  // Off the floor for a settling step (settling_step.h): the swing goes
+  // from the pin before to the pin after in world space.
+  std::array<bool, 2> stepping{false, false};
 };
 
 // What locking does to one foot on one frame.

@@ -30,6 +30,12 @@ std::vector<SettlingStep> settling_steps(const std::vector<unsigned char>& stand
     }
     int last = first;
     while (last + 1 < frames && standing[last + 1]) ++last;
+    // A walker that begins standing has its feet where the standing pose
+    // puts them already; only a run entered from walking froze a step.
+    if (first == 0) {
+      first = last + 1;
+      continue;
+    }
     // Where the standing pose puts the feet: on the run's last frame at rest
     // (a start's run ends as the walker sets off). A run that never comes
     // to rest (a slow turn) keeps its feet.
@@ -58,10 +64,14 @@ std::vector<SettlingStep> settling_steps(const std::vector<unsigned char>& stand
     int both_down = first;
     while (both_down > 0 && pinned(locker, both_down - 1, 0) && pinned(locker, both_down - 1, 1)) --both_down;
     int cursor = std::max(both_down, stopped - swing);
+    if (!steps.empty()) cursor = std::max(cursor, steps.back().last + 1);
     for (SettlingStep& step : candidates) {
       // The foot lands with at least two standing frames left, so that its
-      // new contact has pins.
+      // new contact has pins, and the other foot carries the body meanwhile.
       if (step.distance <= kSettleDistance || cursor + swing + 1 > rest) break;
+      bool carried = true;
+      for (int f = cursor; f < cursor + swing; ++f) carried = carried && pinned(locker, f, 1 - step.foot);
+      if (!carried) break;
       step.first = cursor;
       step.last = cursor + swing - 1;
       steps.push_back(step);
@@ -80,6 +90,7 @@ void lift_for_steps(const std::vector<SettlingStep>& steps, std::vector<FootPlan
     for (int f = step.first; f <= step.last; ++f) {
       plants[f].heel[step.foot] = false;
       plants[f].toe[step.foot] = false;
+      plants[f].stepping[step.foot] = true;
       if (!heel.empty()) heel[f] = 0;
       if (!toe.empty()) toe[f] = 0;
     }

@@ -3,15 +3,16 @@
 // phase holds once the standing blend dominates), so the feet stay a
 // shortened stride apart while the pose blends to standing, and the legs of
 // the standing pose reach them only on tiptoe. A person who stops brings the
-// feet together instead. Over each run of standing frames, a foot planted
-// farther than kSettleDistance from where the standing pose puts it (the
-// blend's ankle on the run's last frame, the pelvis where the trajectory
-// stops) leaves the floor for one step and is planted again there: the
-// farther foot first, landing as the trajectory comes to rest where the
-// frames before allow it (both feet down), then the other if it is off too
-// and the run is long enough. Foot locking (foot_lock.h) makes the step: the new contact's pins
-// are the standing pose's and the swing between the two contacts clears the
-// floor.
+// feet together instead. Over each run of standing frames entered from
+// walking, a foot planted farther than kSettleDistance from where the
+// standing pose puts it (the blend's ankle on the run's last frame at rest,
+// the pelvis where the trajectory stops), or one locking cannot keep on the
+// floor there, leaves the floor for one step while the other foot stays
+// planted: the farther foot first, landing as the trajectory comes to rest
+// where the frames before allow it (both feet down), then the other if it
+// is off too and the run is long enough. Foot locking (foot_lock.h) makes
+// the step: the swing goes from the old pin to the new contact's, whose pins
+// come from the blend's standing feet, clear of the floor.
 
 #include <vector>
 

@@ -179,7 +179,7 @@ std::string TimingSettings::validate() const {
   if (!(step > 0.0) || !std::isfinite(step)) return "step must be positive";
   if (!(junction_blend > 0.0) || !std::isfinite(junction_blend)) return "junction_blend must be positive";
   if (!(end_hold >= 0.0) || !(end_hold * fps <= kMaxTrajectoryFrames))
-    return "end_hold must be >= 0 and finite";
+    return "end_hold must be >= 0 s and within the trajectory's frame cap";
   return {};
 }
 
@@ -231,9 +231,10 @@ core::Result<TimedPath> time_path(const PlannedPath& path, const scenes::Scene& 
     }
   };
 
-  if (pieces.empty()) {  // start = goal: a still trajectory of two frames
+  const int held = static_cast<int>(std::lround(settings.end_hold * settings.fps));
+  if (pieces.empty()) {  // start = goal: a still trajectory of two frames, and the hold
     push_frame(path.waypoints.front(), nullptr, 0.0, 0.0);
-    push_frame(path.waypoints.back(), nullptr, 0.0, 0.0);
+    for (int f = 0; f <= held; ++f) push_frame(path.waypoints.back(), nullptr, 0.0, 0.0);
   } else {
     const Profile profile(pieces, scene, settings);
     const std::vector<Knot>& knots = profile.knots();
@@ -243,16 +244,18 @@ core::Result<TimedPath> time_path(const PlannedPath& path, const scenes::Scene& 
       time[k] = time[k - 1] + 2 * (knots[k].sigma - knots[k - 1].sigma) / (speed[k - 1] + speed[k]);
     }
     const double total = time.back();
-    const int held = static_cast<int>(std::lround(settings.end_hold * settings.fps));
-    const double frame_count = std::ceil(total * settings.fps - 1e-9) + 1;
+    const double frame_count = std::max(2.0, std::ceil(total * settings.fps - 1e-9) + 1);
     if (!(frame_count + held <= kMaxTrajectoryFrames)) {
       const auto slowest = std::min_element(
           scene.actors.begin(), scene.actors.end(),
           [](const auto& a, const auto& b) { return a.limits.max_speed < b.limits.max_speed; });
-      char detail[160];
-      std::snprintf(detail, sizeof detail,
-                    "the motion would take %.0f s, %.0f frames at %g fps, over the cap of %d", total,
-                    frame_count + held, settings.fps, kMaxTrajectoryFrames);
+      char detail[200];
+      std::snprintf(
+          detail, sizeof detail,
+          "the motion would take %.0f s (%.0f s of it the end hold), %.0f frames at %g fps, over the "
+          "cap of %d",
+          total + settings.end_hold, settings.end_hold, frame_count + held, settings.fps,
+          kMaxTrajectoryFrames);
       return core::bad_input(
           scene.file.string(), slowest->line,
           std::string(detail) + ": raise '" + slowest->name + "' limits or shorten the task");

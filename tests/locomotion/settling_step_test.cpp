@@ -48,13 +48,26 @@ void expect_stops_end_standing(const MotionLibrary& library, const char* name) {
     for (const SettlingStep& step : result->settling_steps) {
       settled = std::max(settled, step.last + 1);
       const int ankle = step.foot == 0 ? roles.left_leg.ankle : roles.right_leg.ankle;
-      double highest = 0.0;
-      for (int f = step.first; f <= step.last; ++f) {
-        highest = std::max(highest,
-                           mocap::forward_kinematics(clip.skeleton, clip.frames[f])[ankle].translation().z() -
-                               planted[ankle]);
+      const std::vector<unsigned char>& support =
+          step.foot == 0 ? result->right_contact : result->left_contact;
+      double highest = 0.0, travel = 0.0, fastest = 0.0;
+      int unsupported = 0;
+      for (int f = step.first; f <= step.last + 1; ++f) {
+        const auto before = mocap::forward_kinematics(clip.skeleton, clip.frames[f - 1]);
+        const auto now = mocap::forward_kinematics(clip.skeleton, clip.frames[f]);
+        highest = std::max(highest, now[ankle].translation().z() - planted[ankle]);
+        const double moved = (now[ankle].translation() - before[ankle].translation()).norm();
+        travel += moved;
+        fastest = std::max(fastest, moved);
+        unsupported += f <= step.last && !support[f];
       }
       EXPECT_GT(highest, 0.01) << "a settling step slides its foot";
+      // A swing eased in and out (1.5 x its mean speed at the fastest), not
+      // one that jumps as it leaves or meets the floor; the other foot
+      // stays pinned, carrying the body.
+      EXPECT_LE(fastest, 1.6 * travel / (step.last - step.first + 2))
+          << "frames " << step.first << ".." << step.last;
+      EXPECT_EQ(unsupported, 0) << "both feet in the air during a settling step";
     }
     stepped += static_cast<int>(result->settling_steps.size());
     ASSERT_LT(settled, last - 1);
@@ -80,6 +93,19 @@ void expect_stops_end_standing(const MotionLibrary& library, const char* name) {
   // Some stops freeze the step with the feet apart: the steps are tested.
   EXPECT_GT(stepped, 0);
   std::printf("%s: %d settling steps over 19 stops\n", name, stepped);
+}
+
+TEST(SettlingStep, AWalkerWhoBeginsStandingDoesNotStep) {
+  static const auto library = MotionLibrary::load(testing::source_dir() / "assets" / "motion");
+  ASSERT_TRUE(library) << library.error().what();
+  for (const char* spec :
+       {"accel 0.8\nspeed 1.2\nhold 1\nstraight 4\nhold 1\n", "accel 0.8\nspeed 1.2\nstraight 4\nhold 1\n"}) {
+    auto trajectory = parse_path_spec(spec, "start.path", 30.0);
+    ASSERT_TRUE(trajectory) << trajectory.error().what();
+    auto result = animate_locomotion(*trajectory, *library);
+    ASSERT_TRUE(result) << result.error().what();
+    for (const SettlingStep& step : result->settling_steps) EXPECT_GT(step.first, 60) << spec;
+  }
 }
 
 TEST(SettlingStep, EveryStopOfTheProjectsLibraryEndsStandingOnFlatFeetSideBySide) {
